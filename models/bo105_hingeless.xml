@@ -1,0 +1,59 @@
+<?xml version="1.0"?>
+<!-- Bo105: free fuselage with a 4-blade hingeless main rotor, each blade a
+     feathering bearing followed by 10 rigid segments joined by flap and lag
+     spring hinges (elastic blade standing in for the hingeless flexure).
+     Data: ../shared/reference/bo105/DATASHEET.md (Padfield, via HEROES).
+     R = 4.91 m, Omega = 44.4 rad/s, 4 blades, m_b = 40.2 kg, I_beta = 231.7 kg m^2,
+     I_theta = 7 kg m^2; fuselage 2200 kg, Ixx 1433, Iyy 4973, Izz 4099, Ixz 660
+     (sign convention not stated in the source: taken as +sum m x z, i.e. the
+     tensor element -660); hub 1.48 m above the reference point, shaft tilted 3 deg
+     forward (DATASHEET 3). Direction ccw as in Padfield's equations (the data
+     sheet does not state it).
+     Structure chosen here (not source data): blade root clamp at r = 0.3 m;
+     mass per length tapers linearly 14.81 -> 2.64 kg/m so that the blade mass
+     (40.2 kg) and I_beta about the shaft (231.7 kg m^2) both match the data;
+     uniform EI_flap = 3.0e4 N m^2 puts the first rotating flap frequency near
+     Padfield's lambda_beta = 1.117/rev; EI_lag = 1.4e5 N m^2 puts the first lag
+     mode near 0.65/rev (soft in-plane). Stiffness-proportional damping 1e-3 s.
+     The stiff segment modes need a step of 0.25 ms with RK4 (DESIGN.md). -->
+<rotorsim name="bo105_hingeless" version="1">
+  <simulation integrator="rk4">
+    <dt value="0.00025" unit="s"/>
+    <duration value="3" unit="s"/>
+    <output_interval value="0.01" unit="s"/>
+  </simulation>
+  <part name="fuselage" kind="body" parent="ground">
+    <joint type="free"/>
+    <mass value="2200" unit="kg"/>
+    <inertia value="1433 4973 4099 0 -660 0" unit="kg*m^2"/>
+    <initial><position value="0 0 -100" unit="m"/></initial>
+  </part>
+  <rotor name="main" parent="fuselage" blades="4" direction="ccw">
+    <location value="0.0774 0 -1.478" unit="m"/>
+    <shaft_tilt value="3" unit="deg"/>
+    <radius value="4.91" unit="m"/>
+    <speed value="44.4" unit="rad/s"/>
+    <drive mode="governor">
+      <gain value="2e4" unit="N*m*s/rad"/>
+      <max_torque value="2e4" unit="N*m"/>
+    </drive>
+    <controls>
+      <theta0 value="8" unit="deg"/>
+    </controls>
+    <hub>
+      <mass value="80" unit="kg"/>       <!-- estimate -->
+      <polar_inertia value="6" unit="kg*m^2"/>
+    </hub>
+    <hinge type="feather">
+      <offset value="0.3" unit="m"/>
+    </hinge>
+    <blade segments="10" elastic="flap lag">
+      <structural_damping value="0.001" unit="s"/>
+      <properties r_unit="m" mass_unit="kg/m" ei_unit="N*m^2" inertia_unit="kg*m">
+        <!-- i_torsion: I_theta = 7 kg m^2 spread over the 4.61 m span -->
+        <station r="0.3"  mass="14.8052" ei_flap="3.0e4" ei_lag="1.4e5" i_torsion="1.5184"/>
+        <station r="4.91" mass="2.6351"  ei_flap="3.0e4" ei_lag="1.4e5" i_torsion="1.5184"/>
+      </properties>
+    </blade>
+  </rotor>
+</rotorsim>

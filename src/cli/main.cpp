@@ -1,0 +1,151 @@
+// rotorsim command line. Uses only the public API.
+#include "rotorsim/Error.h"
+#include "rotorsim/Model.h"
+#include "rotorsim/Simulation.h"
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+
+namespace {
+
+// "T:PART:MASS[:CX,CY,CZ[:IXX,IYY,IZZ[,IXY,IXZ,IYZ]]]" in SI units
+rotorsim::MassChange parseMassChange(const std::string& text) {
+    std::vector<std::string> f;
+    std::stringstream ss(text);
+    std::string tok;
+    while (std::getline(ss, tok, ':')) f.push_back(tok);
+    if (f.size() < 3 || f.size() > 5)
+        throw rotorsim::UsageError("--mass-change '" + text + "': expected T:PART:MASS[:CX,CY,CZ[:IXX,IYY,IZZ]]");
+    auto nums = [&](const std::string& s) {
+        std::vector<double> v;
+        std::stringstream cs(s);
+        std::string c;
+        while (std::getline(cs, c, ',')) {
+            char* end = nullptr;
+            double x = std::strtod(c.c_str(), &end);
+            if (c.empty() || *end) throw rotorsim::UsageError("--mass-change '" + text + "': '" + c + "' is not a number");
+            v.push_back(x);
+        }
+        return v;
+    };
+    rotorsim::MassChange m;
+    m.time = nums(f[0]).at(0);
+    m.part = f[1];
+    m.mass.mass = nums(f[2]).at(0);
+    if (f.size() > 3) {
+        auto c = nums(f[3]);
+        if (c.size() != 3) throw rotorsim::UsageError("--mass-change: centre of mass needs 3 numbers");
+        m.mass.com = {c[0], c[1], c[2]};
+    }
+    if (f.size() > 4) {
+        auto i = nums(f[4]);
+        if (i.size() != 3 && i.size() != 6) throw rotorsim::UsageError("--mass-change: inertia needs 3 or 6 numbers");
+        m.mass.Ixx = i[0]; m.mass.Iyy = i[1]; m.mass.Izz = i[2];
+        if (i.size() == 6) { m.mass.Ixy = i[3]; m.mass.Ixz = i[4]; m.mass.Iyz = i[5]; }
+    }
+    return m;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    CLI::App app{"rotorsim: blade-element rotorcraft flight mechanics on a Simbody multibody tree"};
+    app.require_subcommand(1);
+
+    std::string model, out, integrator;
+    double duration = -1, dt = 0, outInterval = -1;
+    std::vector<std::string> massChanges;
+    bool json = false;
+
+    auto* run = app.add_subcommand("run", "fly a model file and write a CSV of named channels");
+    run->add_option("model", model, "model file (XML)")->required();
+    run->add_option("--duration", duration, "simulated time [s] (default: the model's)");
+    run->add_option("--dt", dt, "fixed step [s] (default: the model's, else 0.001)");
+    run->add_option("--integrator", integrator, "rk4, rk3, see2 (semi-explicit Euler 2) or rkmerson");
+    run->add_option("--out", out, "CSV output file (default: MODELNAME.csv)");
+    run->add_option("--output-interval", outInterval, "CSV row spacing [s] (default: the model's, 0 = every step)");
+    run->add_option("--mass-change", massChanges,
+                    "change a part's mass while running: T:PART:MASS[:CX,CY,CZ[:IXX,IYY,IZZ]] (SI, part frame); repeatable");
+
+    auto* bench = app.add_subcommand("bench", "time a fixed-step run: wall_s, sim_s, rtf, us_per_step, p99_us_per_step");
+    bench->add_option("model", model, "model file (XML)")->required();
+    bench->add_option("--duration", duration, "simulated time [s] (default 2)");
+    bench->add_option("--dt", dt, "fixed step [s]");
+    bench->add_option("--integrator", integrator, "rk4, rk3, see2 or rkmerson");
+    bench->add_flag("--json", json, "print one JSON object");
+
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        const int rc = app.exit(e);
+        return rc == 0 ? 0 : 2;
+    }
+
+    try {
+        rotorsim::ModelDesc desc = rotorsim::loadModel(model);
+        for (const auto& m : massChanges) {
+            auto mc = parseMassChange(m);
+            if (!desc.findPart(mc.part)) throw rotorsim::UsageError("--mass-change: unknown part '" + mc.part + "'");
+            desc.massChanges.push_back(mc);
+        }
+        rotorsim::SimulationOptions opts;
+        opts.dt = dt;
+        opts.outputInterval = outInterval;
+        if (!integrator.empty()) opts.integrator = static_cast<int>(rotorsim::integratorFromString(integrator));
+
+        if (run->parsed()) {
+            opts.csvPath = out.empty() ? desc.name + ".csv" : out;
+            rotorsim::Simulation sim(desc, opts);
+            const double T = duration >= 0 ? duration : desc.settings.duration;
+            try {
+                sim.advanceTo(T);
+            } catch (const rotorsim::DivergenceError& e) {
+                sim.flush();
+                std::cerr << "rotorsim: " << e.what() << "; output so far kept in " << opts.csvPath << "\n";
+                return 3;
+            }
+            sim.flush();
+            std::cout << "rotorsim: " << desc.name << ": " << sim.getStepCount() << " steps of " << sim.getStepSize()
+                      << " s to t = " << sim.getTime() << " s; " << sim.getChannelNames().size() << " channels in "
+                      << opts.csvPath << "\n";
+            return 0;
+        }
+        // bench
+        rotorsim::Simulation sim(desc, opts);
+        const double T = duration > 0 ? duration : 2.0;
+        sim.advanceTo(std::min(0.05, T / 10)); // warm-up
+        const double t0 = sim.getTime();
+        const auto r = sim.runTimed(t0 + T);
+        const double rtf = r.simSeconds / r.wallSeconds;
+        const double us = 1e6 * r.wallSeconds / std::max<long>(1, r.steps);
+        if (json) {
+            nlohmann::json j = {{"model", desc.name}, {"bodies", sim.getNumBodies()}, {"mobilities", sim.getNumMobilities()},
+                                {"dt_s", sim.getStepSize()}, {"steps", r.steps}, {"wall_s", r.wallSeconds},
+                                {"sim_s", r.simSeconds}, {"rtf", rtf}, {"us_per_step", us},
+                                {"p99_us_per_step", r.p99StepMicroseconds}};
+            std::cout << j.dump() << "\n";
+        } else {
+            std::printf("model %s: %d bodies, %d mobilities, dt %.6g s\n", desc.name.c_str(), sim.getNumBodies(),
+                        sim.getNumMobilities(), sim.getStepSize());
+            std::printf("wall_s %.4f\nsim_s %.4f\nrtf %.2f\nus_per_step %.2f\np99_us_per_step %.2f\n", r.wallSeconds,
+                        r.simSeconds, rtf, us, r.p99StepMicroseconds);
+        }
+        return 0;
+    } catch (const rotorsim::ModelError& e) {
+        std::cerr << "rotorsim: error: " << e.what() << "\n";
+        return 1;
+    } catch (const rotorsim::UsageError& e) {
+        std::cerr << "rotorsim: error: " << e.what() << "\n";
+        return 2;
+    } catch (const rotorsim::DivergenceError& e) {
+        std::cerr << "rotorsim: " << e.what() << "\n";
+        return 3;
+    } catch (const std::exception& e) {
+        std::cerr << "rotorsim: error: " << e.what() << "\n";
+        return 2;
+    }
+}

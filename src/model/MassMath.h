@@ -1,0 +1,15 @@
+// Small mass-property helpers shared by the rotor expansion and the checks.
+#pragma once
+#include "rotorsim/Model.h"
+
+namespace rotorsim {
+
+/// Combine two mass properties given in the same frame (parallel-axis theorem).
+MassProperties combineMass(const MassProperties& a, const MassProperties& b);
+/// Shift a mass property's frame origin: the result is expressed in a frame
+/// whose origin sits at \p p_OldNew (same axes).
+MassProperties shiftOrigin(const MassProperties& m, const Vec3& p_OldNew);
+/// Principal moments (ascending) of the central inertia.
+void principalMoments(const MassProperties& m, double out[3]);
+
+} // namespace rotorsim

@@ -1,0 +1,258 @@
+// Checks a description: one root, known parents, no cycles, physical masses,
+// no massless terminal body, no massless free root with children. Sorts the
+// parts parents-first. Every failure names the file and line of the part.
+#include "model/MassMath.h"
+#include "rotorsim/Error.h"
+#include "rotorsim/Model.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+
+namespace rotorsim {
+
+const PartDesc* ModelDesc::findPart(const std::string& n) const {
+    for (auto& p : parts)
+        if (p.name == n) return &p;
+    return nullptr;
+}
+PartDesc* ModelDesc::updPart(const std::string& n) {
+    for (auto& p : parts)
+        if (p.name == n) return &p;
+    return nullptr;
+}
+
+MassProperties shiftOrigin(const MassProperties& m, const Vec3& d) {
+    MassProperties o = m;
+    o.com = {m.com.x - d.x, m.com.y - d.y, m.com.z - d.z};
+    return o;
+}
+
+MassProperties combineMass(const MassProperties& a, const MassProperties& b) {
+    MassProperties c;
+    c.mass = a.mass + b.mass;
+    if (c.mass <= 0) return c;
+    c.com = {(a.mass * a.com.x + b.mass * b.com.x) / c.mass, (a.mass * a.com.y + b.mass * b.com.y) / c.mass,
+             (a.mass * a.com.z + b.mass * b.com.z) / c.mass};
+    auto add = [&c](const MassProperties& p) {
+        const double dx = p.com.x - c.com.x, dy = p.com.y - c.com.y, dz = p.com.z - c.com.z;
+        const double m = p.mass;
+        c.Ixx += p.Ixx + m * (dy * dy + dz * dz);
+        c.Iyy += p.Iyy + m * (dx * dx + dz * dz);
+        c.Izz += p.Izz + m * (dx * dx + dy * dy);
+        c.Ixy += p.Ixy - m * dx * dy;
+        c.Ixz += p.Ixz - m * dx * dz;
+        c.Iyz += p.Iyz - m * dy * dz;
+    };
+    add(a);
+    add(b);
+    return c;
+}
+
+void principalMoments(const MassProperties& m, double ev[3]) {
+    // eigenvalues of a symmetric 3x3 (closed form, trigonometric)
+    const double a = m.Ixx, b = m.Iyy, c = m.Izz, d = m.Ixy, e = m.Iyz, f = m.Ixz;
+    const double p1 = d * d + e * e + f * f;
+    if (p1 <= 1e-30 * (a * a + b * b + c * c + 1e-300)) {
+        ev[0] = a; ev[1] = b; ev[2] = c;
+    } else {
+        const double q = (a + b + c) / 3;
+        const double p2 = (a - q) * (a - q) + (b - q) * (b - q) + (c - q) * (c - q) + 2 * p1;
+        const double p = std::sqrt(p2 / 6);
+        const double B11 = (a - q) / p, B22 = (b - q) / p, B33 = (c - q) / p, B12 = d / p, B23 = e / p, B13 = f / p;
+        const double detB = B11 * (B22 * B33 - B23 * B23) - B12 * (B12 * B33 - B23 * B13) + B13 * (B12 * B23 - B22 * B13);
+        double r = detB / 2;
+        r = std::max(-1.0, std::min(1.0, r));
+        const double phi = std::acos(r) / 3;
+        constexpr double kPi = 3.14159265358979323846;
+        ev[0] = q + 2 * p * std::cos(phi);
+        ev[2] = q + 2 * p * std::cos(phi + 2 * kPi / 3);
+        ev[1] = 3 * q - ev[0] - ev[2];
+    }
+    std::sort(ev, ev + 3);
+}
+
+namespace {
+
+void checkMass(const MassProperties& m, const std::string& file, int line, const std::string& what) {
+    const double v[] = {m.mass, m.com.x, m.com.y, m.com.z, m.Ixx, m.Iyy, m.Izz, m.Ixy, m.Ixz, m.Iyz};
+    for (double x : v)
+        if (!std::isfinite(x)) throw ModelError(file, line, "part", what + ": mass properties must be finite");
+    if (m.mass < 0) throw ModelError(file, line, "part", what + ": negative mass " + std::to_string(m.mass) + " kg");
+    double ev[3];
+    principalMoments(m, ev);
+    const double scale = std::max({std::fabs(ev[0]), std::fabs(ev[1]), std::fabs(ev[2]), 1e-12});
+    const double tol = 1e-9 * scale;
+    if (ev[0] < -tol)
+        throw ModelError(file, line, "part", what + ": inertia is not positive semi-definite (principal moment " +
+                                                 std::to_string(ev[0]) + " kg*m^2)");
+    if (ev[0] + ev[1] < ev[2] - tol)
+        throw ModelError(file, line, "part", what + ": non-physical inertia, principal moments violate the triangle inequality");
+    if (m.mass == 0 && scale > 1e-12 && ev[2] > 0)
+        throw ModelError(file, line, "part", what + ": a massless part cannot have inertia");
+}
+
+} // namespace
+
+void checkModel(ModelDesc& model) {
+    const std::string& file = model.sourceFile;
+    if (model.parts.empty()) throw ModelError(file, 0, "rotorsim", "the model has no parts; expected at least a root <part>");
+    std::map<std::string, size_t> index;
+    for (size_t i = 0; i < model.parts.size(); ++i) {
+        const auto& p = model.parts[i];
+        if (p.name.empty()) throw ModelError(p.sourceFile, p.sourceLine, "part", "empty part name");
+        if (p.name == "ground") throw ModelError(p.sourceFile, p.sourceLine, "part", "'ground' is reserved and cannot name a part");
+        if (!index.emplace(p.name, i).second)
+            throw ModelError(p.sourceFile, p.sourceLine, "part", "duplicate part name '" + p.name + "'");
+    }
+    // exactly one root
+    const PartDesc* root = nullptr;
+    for (const auto& p : model.parts) {
+        const bool isRoot = p.parent == "ground";
+        const bool rootJoint = p.joint.type == JointType::Free || p.joint.type == JointType::Ground;
+        if (isRoot != rootJoint)
+            throw ModelError(p.sourceFile, p.sourceLine, "joint",
+                             isRoot ? "part '" + p.name + "' on the ground needs joint type free or ground"
+                                    : "part '" + p.name + "': joint types free and ground are for the root part only");
+        if (isRoot) {
+            if (root)
+                throw ModelError(p.sourceFile, p.sourceLine, "part",
+                                 "a second root part '" + p.name + "' (the root is '" + root->name + "')");
+            root = &p;
+        }
+        if (!isRoot && !index.count(p.parent))
+            throw ModelError(p.sourceFile, p.sourceLine, "part", "part '" + p.name + "' has unknown parent '" + p.parent + "'");
+        if (p.parent == p.name) throw ModelError(p.sourceFile, p.sourceLine, "part", "part '" + p.name + "' is its own parent");
+    }
+    if (!root) {
+        const auto& p = model.parts.front();
+        throw ModelError(p.sourceFile, p.sourceLine, "part", "no root part: one part needs parent=\"ground\"");
+    }
+    // cycles: walk up from every part
+    for (const auto& p : model.parts) {
+        std::set<std::string> seen;
+        const PartDesc* q = &p;
+        while (q->parent != "ground") {
+            if (!seen.insert(q->name).second)
+                throw ModelError(p.sourceFile, p.sourceLine, "part", "parent cycle through part '" + p.name + "'");
+            q = &model.parts[index.at(q->parent)];
+        }
+    }
+    // children counts
+    std::map<std::string, int> children;
+    for (const auto& p : model.parts)
+        if (p.parent != "ground") ++children[p.parent];
+    for (const auto& p : model.parts) {
+        checkMass(p.mass, p.sourceFile, p.sourceLine, "part '" + p.name + "'");
+        const bool terminal = children[p.name] == 0;
+        if (terminal && p.mass.mass <= 0 && p.joint.type != JointType::Ground)
+            throw ModelError(p.sourceFile, p.sourceLine, "part",
+                             "part '" + p.name + "' is a massless terminal body (no children): give it a <mass>");
+        if (p.joint.type == JointType::Free && p.mass.mass <= 0)
+            throw ModelError(p.sourceFile, p.sourceLine, "part",
+                             "the free root '" + p.name + "' is massless: a massless free body is singular");
+        if (terminal && p.joint.type == JointType::Pin) {
+            // inertia about the pin axis through the joint origin
+            const auto& a = p.joint.axis;
+            const auto& m = p.mass;
+            const double Iaxis = a.x * a.x * m.Ixx + a.y * a.y * m.Iyy + a.z * a.z * m.Izz +
+                                 2 * (a.x * a.y * m.Ixy + a.x * a.z * m.Ixz + a.y * a.z * m.Iyz);
+            const double cx = m.com.y * a.z - m.com.z * a.y, cy = m.com.z * a.x - m.com.x * a.z,
+                         cz = m.com.x * a.y - m.com.y * a.x;
+            if (Iaxis + m.mass * (cx * cx + cy * cy + cz * cz) <= 0)
+                throw ModelError(p.sourceFile, p.sourceLine, "part",
+                                 "part '" + p.name + "' has no inertia about its hinge axis (singular)");
+        }
+        const auto& s = p.joint.spring;
+        if (s.stiffness < 0 || s.damping < 0)
+            throw ModelError(p.sourceFile, p.sourceLine, "joint", "negative hinge stiffness or damping on '" + p.name + "'");
+    }
+    // parents first
+    std::vector<PartDesc> sorted;
+    std::set<std::string> placed;
+    sorted.push_back(*root);
+    placed.insert(root->name);
+    while (sorted.size() < model.parts.size()) {
+        const size_t before = sorted.size();
+        for (const auto& p : model.parts)
+            if (!placed.count(p.name) && placed.count(p.parent)) {
+                sorted.push_back(p);
+                placed.insert(p.name);
+            }
+        if (sorted.size() == before) break; // cannot happen after the cycle check
+    }
+    model.parts = std::move(sorted);
+
+    // rotors
+    std::set<std::string> rotorNames;
+    for (auto& r : model.rotors) {
+        if (!rotorNames.insert(r.name).second)
+            throw ModelError(r.sourceFile, r.sourceLine, "rotor", "duplicate rotor name '" + r.name + "'");
+        const PartDesc* hub = model.findPart(r.hubPart);
+        if (!hub || hub->kind != PartKind::Hub || hub->joint.type != JointType::Pin)
+            throw ModelError(r.sourceFile, r.sourceLine, "rotor", "rotor '" + r.name + "' needs a hub part with a pin joint");
+        if (r.bladeCount < 1) throw ModelError(r.sourceFile, r.sourceLine, "rotor", "rotor '" + r.name + "' needs at least one blade");
+        if (r.featheringParts.empty()) {
+            // explicit tree: collect feathering parts by blade index
+            r.featheringParts.assign(r.bladeCount, "");
+            for (const auto& p : model.parts)
+                if (p.kind == PartKind::Feathering && p.rotor == r.name) {
+                    if (p.blade < 0 || p.blade >= r.bladeCount)
+                        throw ModelError(p.sourceFile, p.sourceLine, "part",
+                                         "feathering part '" + p.name + "' needs blade=\"0.." + std::to_string(r.bladeCount - 1) + "\"");
+                    if (!r.featheringParts[p.blade].empty())
+                        throw ModelError(p.sourceFile, p.sourceLine, "part", "two feathering parts on blade " + std::to_string(p.blade));
+                    r.featheringParts[p.blade] = p.name;
+                }
+        }
+    }
+    for (const auto& p : model.parts) {
+        if (p.kind == PartKind::Feathering && p.joint.type != JointType::Pin)
+            throw ModelError(p.sourceFile, p.sourceLine, "part", "feathering part '" + p.name + "' needs a pin joint");
+        if (p.kind == PartKind::Feathering && p.rotor.empty())
+            throw ModelError(p.sourceFile, p.sourceLine, "part", "feathering part '" + p.name + "' needs attribute rotor=\"...\"");
+        if (!p.rotor.empty() && !rotorNames.count(p.rotor))
+            throw ModelError(p.sourceFile, p.sourceLine, "part", "part '" + p.name + "' names unknown rotor '" + p.rotor + "'");
+    }
+    for (const auto& c : model.massChanges) {
+        const PartDesc* p = model.findPart(c.part);
+        if (!p) throw ModelError(file, 0, "mass_change", "unknown part '" + c.part + "'");
+        checkMass(c.mass, file, 0, "mass change of '" + c.part + "'");
+    }
+}
+
+const char* toString(HingeRole role) {
+    switch (role) {
+    case HingeRole::None: return "none";
+    case HingeRole::Flap: return "flap";
+    case HingeRole::Lag: return "lag";
+    case HingeRole::Pitch: return "pitch";
+    case HingeRole::Teeter: return "teeter";
+    case HingeRole::SegmentFlap: return "segment_flap";
+    case HingeRole::SegmentLag: return "segment_lag";
+    case HingeRole::SegmentTorsion: return "segment_torsion";
+    case HingeRole::Shaft: return "shaft";
+    }
+    return "none";
+}
+
+const char* toString(IntegratorKind k) {
+    switch (k) {
+    case IntegratorKind::RK4: return "rk4";
+    case IntegratorKind::RK3: return "rk3";
+    case IntegratorKind::SemiExplicitEuler2: return "see2";
+    case IntegratorKind::RKMerson: return "rkmerson";
+    }
+    return "rk4";
+}
+
+IntegratorKind integratorFromString(const std::string& s) {
+    if (s == "rk4") return IntegratorKind::RK4;
+    if (s == "rk3") return IntegratorKind::RK3;
+    if (s == "see2" || s == "semi-explicit-euler2") return IntegratorKind::SemiExplicitEuler2;
+    if (s == "rkmerson") return IntegratorKind::RKMerson;
+    throw UsageError("unknown integrator '" + s + "': expected rk4, rk3, see2 or rkmerson");
+}
+
+} // namespace rotorsim

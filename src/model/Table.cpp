@@ -1,0 +1,62 @@
+#include "model/Table.h"
+
+#include "rotorsim/Error.h"
+#include "rotorsim/Model.h"
+
+#include <algorithm>
+#include <cstdlib>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+namespace rotorsim {
+
+double Table1::eval(double xq) const {
+    if (x.empty()) return 0;
+    if (xq <= x.front()) return y.front();
+    if (xq >= x.back()) return y.back();
+    const auto it = std::upper_bound(x.begin(), x.end(), xq);
+    const size_t i = static_cast<size_t>(it - x.begin());
+    const double f = (xq - x[i - 1]) / (x[i] - x[i - 1]);
+    return y[i - 1] + f * (y[i] - y[i - 1]);
+}
+
+std::vector<std::vector<double>> readCsv(const std::string& path, const std::string& refFile,
+                                         int refLine, const std::string& refElement) {
+    std::ifstream in(path);
+    if (!in)
+        throw ModelError(refFile, refLine, refElement, "cannot open table file '" + path + "'");
+    std::vector<std::vector<double>> rows;
+    std::string line;
+    int lineNo = 0;
+    while (std::getline(in, line)) {
+        ++lineNo;
+        const auto hash = line.find('#');
+        if (hash != std::string::npos) line.erase(hash);
+        if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+        std::vector<double> row;
+        std::stringstream ss(line);
+        std::string cell;
+        while (std::getline(ss, cell, ',')) {
+            const auto b = cell.find_first_not_of(" \t\r");
+            if (b == std::string::npos) {
+                row.push_back(std::numeric_limits<double>::quiet_NaN());
+                continue;
+            }
+            cell = cell.substr(b, cell.find_last_not_of(" \t\r") - b + 1);
+            char* end = nullptr;
+            const double v = std::strtod(cell.c_str(), &end);
+            if (*end != '\0')
+                throw ModelError(path, lineNo, refElement,
+                                 "non-numeric cell '" + cell + "' (table referenced from " +
+                                     refFile + ":" + std::to_string(refLine) + ")");
+            row.push_back(v);
+        }
+        rows.push_back(row);
+    }
+    if (rows.empty())
+        throw ModelError(refFile, refLine, refElement, "table file '" + path + "' has no rows");
+    return rows;
+}
+
+} // namespace rotorsim

@@ -1,0 +1,591 @@
+// Model file reader: XML -> ModelDesc. Every element is read through Elem,
+// which checks presence, numbers and units, and rejects any attribute or
+// child it was not asked for. The element vocabulary is documented in
+// docs/model-format.md; keep the two in step.
+#include "model/RotorSpec.h"
+#include "model/Table.h"
+#include "model/Units.h"
+#include "rotorsim/Error.h"
+#include "rotorsim/Model.h"
+
+#include <tinyxml2.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <optional>
+#include <set>
+#include <sstream>
+
+namespace rotorsim {
+namespace {
+
+using tinyxml2::XMLElement;
+namespace fs = std::filesystem;
+
+struct Ctx {
+    std::string file;    // for messages
+    std::string baseDir; // tables are relative to the model file
+};
+
+class Elem {
+public:
+    Elem(const XMLElement* e, const Ctx& ctx) : m_e(e), m_ctx(&ctx) {}
+    std::string name() const { return m_e->Name(); }
+    int line() const { return m_e->GetLineNum(); }
+    const Ctx& ctx() const { return *m_ctx; }
+
+    [[noreturn]] void fail(const std::string& msg) const {
+        throw ModelError(m_ctx->file, line(), name(), msg);
+    }
+
+    std::optional<std::string> optAttr(const char* n) {
+        m_usedAttrs.insert(n);
+        const char* v = m_e->Attribute(n);
+        if (!v) return std::nullopt;
+        return std::string(v);
+    }
+    std::string attr(const char* n) {
+        auto v = optAttr(n);
+        if (!v) fail(std::string("missing required attribute '") + n + "'");
+        return *v;
+    }
+    int intAttr(const char* n, std::optional<int> def) {
+        auto v = optAttr(n);
+        if (!v) {
+            if (!def) fail(std::string("missing required attribute '") + n + "' (an integer)");
+            return *def;
+        }
+        char* end = nullptr;
+        long x = std::strtol(v->c_str(), &end, 10);
+        if (v->empty() || *end != '\0')
+            fail(std::string("attribute '") + n + "' = '" + *v + "' is not an integer");
+        return static_cast<int>(x);
+    }
+    bool boolAttr(const char* n, bool def) {
+        auto v = optAttr(n);
+        if (!v) return def;
+        if (*v == "true" || *v == "1" || *v == "on") return true;
+        if (*v == "false" || *v == "0" || *v == "off") return false;
+        fail(std::string("attribute '") + n + "' = '" + *v + "': expected true or false");
+    }
+    std::string choice(const char* n, const std::vector<std::string>& allowed,
+                       std::optional<std::string> def) {
+        auto v = optAttr(n);
+        if (!v) {
+            if (!def) fail(std::string("missing required attribute '") + n + "' (one of " + join(allowed) + ")");
+            return *def;
+        }
+        for (auto& a : allowed)
+            if (a == *v) return *v;
+        fail(std::string("attribute '") + n + "' = '" + *v + "': expected one of " + join(allowed));
+    }
+
+    std::vector<Elem> children(const char* n) {
+        m_usedChildren.insert(n);
+        std::vector<Elem> out;
+        for (auto* c = m_e->FirstChildElement(n); c; c = c->NextSiblingElement(n))
+            out.emplace_back(c, *m_ctx);
+        return out;
+    }
+    std::optional<Elem> child(const char* n) {
+        auto all = children(n);
+        if (all.empty()) return std::nullopt;
+        if (all.size() > 1)
+            all[1].fail(std::string("duplicate <") + n + "> inside <" + name() + ">");
+        return all.front();
+    }
+    Elem requireChild(const char* n, const std::string& what) {
+        auto c = child(n);
+        if (!c) fail(std::string("missing required child <") + n + "> (" + what + ")");
+        return *c;
+    }
+
+    /// Numbers of a quantity element <x value="..." unit="..."/>, converted to SI.
+    std::vector<double> values(const units::Dim& dim, size_t count) {
+        std::string text = attr("value");
+        auto unit = optAttr("unit");
+        double scale = 1;
+        if (unit) {
+            units::Parsed p;
+            std::string why;
+            if (!units::parseUnit(*unit, p, why)) fail("bad unit: " + why + "; expected " + units::describe(dim));
+            if (p.dim != dim)
+                fail("unit '" + *unit + "' is " + units::describe(p.dim) + ", expected " + units::describe(dim));
+            scale = p.scale;
+        }
+        for (char& c : text)
+            if (c == ',') c = ' ';
+        std::istringstream ss(text);
+        std::vector<double> out;
+        std::string tok;
+        while (ss >> tok) {
+            char* end = nullptr;
+            double v = std::strtod(tok.c_str(), &end);
+            if (*end != '\0' || !std::isfinite(v)) fail("value '" + tok + "' is not a finite number");
+            out.push_back(v * scale);
+        }
+        if (count != 0 && out.size() != count)
+            fail("expected " + std::to_string(count) + " number(s) in value, got " + std::to_string(out.size()));
+        finish();
+        return out;
+    }
+
+    /// A scalar quantity child; nullopt default means required.
+    double quantity(const char* n, const units::Dim& dim, std::optional<double> def,
+                    const std::string& what = "") {
+        auto c = child(n);
+        if (!c) {
+            if (!def)
+                fail(std::string("missing required <") + n + "> (" +
+                     (what.empty() ? units::describe(dim) : what) + ")");
+            return *def;
+        }
+        return c->values(dim, 1)[0];
+    }
+    std::optional<double> optQuantity(const char* n, const units::Dim& dim) {
+        auto c = child(n);
+        if (!c) return std::nullopt;
+        return c->values(dim, 1)[0];
+    }
+    Vec3 vec3(const char* n, const units::Dim& dim, std::optional<Vec3> def) {
+        auto c = child(n);
+        if (!c) {
+            if (!def) fail(std::string("missing required <") + n + "> (three numbers, " + units::describe(dim) + ")");
+            return *def;
+        }
+        auto v = c->values(dim, 3);
+        return Vec3{v[0], v[1], v[2]};
+    }
+
+    /// Reject anything not consumed.
+    void finish() const {
+        for (auto* a = m_e->FirstAttribute(); a; a = a->Next())
+            if (!m_usedAttrs.count(a->Name()))
+                fail(std::string("unknown attribute '") + a->Name() + "'" + expected(m_usedAttrs, "attributes"));
+        for (auto* c = m_e->FirstChildElement(); c; c = c->NextSiblingElement())
+            if (!m_usedChildren.count(c->Name()))
+                throw ModelError(m_ctx->file, c->GetLineNum(), c->Name(),
+                                 std::string("unknown element inside <") + name() + ">" +
+                                     expected(m_usedChildren, "elements"));
+        if (m_e->GetText() && std::string(m_e->GetText()).find_first_not_of(" \t\r\n") != std::string::npos)
+            fail("unexpected text content");
+    }
+
+    std::string resolvePath(const std::string& p) const {
+        fs::path path(p);
+        if (path.is_relative()) path = fs::path(m_ctx->baseDir) / path;
+        return path.string();
+    }
+
+private:
+    static std::string join(const std::vector<std::string>& v) {
+        std::string s;
+        for (size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + v[i];
+        return s;
+    }
+    static std::string expected(const std::set<std::string>& used, const char* what) {
+        if (used.empty()) return std::string("; this element takes no ") + what;
+        std::string s = std::string("; expected one of: ");
+        bool first = true;
+        for (auto& u : used) { s += (first ? "" : ", ") + u; first = false; }
+        return s;
+    }
+
+    const XMLElement* m_e;
+    const Ctx* m_ctx;
+    std::set<std::string> m_usedAttrs, m_usedChildren;
+};
+
+using namespace units;
+
+MassProperties readMass(Elem& e, bool massRequired) {
+    MassProperties m;
+    auto massEl = e.child("mass");
+    if (!massEl) {
+        if (massRequired) e.fail("missing required <mass> (a mass (kg, lb, slug))");
+        return m;
+    }
+    m.mass = massEl->values(kMass, 1)[0];
+    m.com = e.vec3("com", kLength, Vec3{});
+    auto in = e.child("inertia");
+    if (in) {
+        auto v = in->values(kInertia, 0);
+        if (v.size() != 3 && v.size() != 6)
+            in->fail("expected 3 (Ixx Iyy Izz) or 6 (Ixx Iyy Izz Ixy Ixz Iyz) numbers in value");
+        m.Ixx = v[0]; m.Iyy = v[1]; m.Izz = v[2];
+        if (v.size() == 6) { m.Ixy = v[3]; m.Ixz = v[4]; m.Iyz = v[5]; }
+    }
+    return m;
+}
+
+Table1 readTable(Elem& e, const Dim& xDim, const Dim& yDim) {
+    const std::string file = e.attr("file");
+    auto parseScale = [&](const char* attrName, const Dim& d) {
+        auto u = e.optAttr(attrName);
+        if (!u) return 1.0;
+        Parsed p;
+        std::string why;
+        if (!parseUnit(*u, p, why)) e.fail("bad unit in '" + std::string(attrName) + "': " + why);
+        if (p.dim != d)
+            e.fail(std::string(attrName) + " '" + *u + "' is " + describe(p.dim) + ", expected " + describe(d));
+        return p.scale;
+    };
+    const double sx = parseScale("x_unit", xDim), sy = parseScale("y_unit", yDim);
+    const int xcol = e.intAttr("x_column", 1), ycol = e.intAttr("y_column", 2);
+    auto rows = readCsv(e.resolvePath(file), e.ctx().file, e.line(), e.name());
+    Table1 t;
+    for (auto& r : rows) {
+        if (static_cast<int>(r.size()) < std::max(xcol, ycol) || xcol < 1 || ycol < 1)
+            e.fail("table '" + file + "' has a row with fewer than " + std::to_string(std::max(xcol, ycol)) + " columns");
+        const double x = r[xcol - 1] * sx, y = r[ycol - 1] * sy;
+        if (!std::isfinite(x) || !std::isfinite(y)) e.fail("table '" + file + "' has an empty cell");
+        // a repeated breakpoint with the same value is dropped; with another value it is an error
+        if (!t.x.empty() && x == t.x.back()) {
+            if (y != t.y.back()) e.fail("table '" + file + "' repeats breakpoint " + std::to_string(x) + " with a different value");
+            continue;
+        }
+        if (!t.x.empty() && x < t.x.back()) e.fail("table '" + file + "' breakpoints are not increasing");
+        t.x.push_back(x);
+        t.y.push_back(y);
+    }
+    if (t.x.size() < 2) e.fail("table '" + file + "' needs at least two rows");
+    return t;
+}
+
+void readSpring(Elem& e, HingeSpring& s) {
+    s.stiffness = e.quantity("stiffness", kRotStiffness, 0.0);
+    s.damping = e.quantity("damping", kRotDamping, 0.0);
+    s.restAngle = e.quantity("rest_angle", kAngle, 0.0);
+    if (auto d = e.child("damper")) {
+        s.damperForceVsRate = readTable(*d, kVelocity, kForce);
+        s.damperArm = d->quantity("arm", kLength, std::nullopt, "the damper's lever arm about the hinge");
+        if (s.damperArm <= 0) d->fail("lever arm must be positive");
+        d->finish();
+    }
+    if (auto st = e.child("stops")) {
+        s.hasStops = true;
+        s.lowerStop = st->quantity("lower", kAngle, std::nullopt);
+        s.upperStop = st->quantity("upper", kAngle, std::nullopt);
+        s.stopStiffness = st->quantity("stiffness", kRotStiffness, std::nullopt);
+        s.stopDamping = st->quantity("damping", kRotDamping, 0.0);
+        if (s.lowerStop >= s.upperStop) st->fail("lower stop must be below the upper stop");
+        if (s.stopStiffness <= 0) st->fail("stop stiffness must be positive");
+        st->finish();
+    }
+    if (s.stiffness < 0) e.fail("stiffness must not be negative");
+    if (s.damping < 0) e.fail("damping must not be negative");
+}
+
+Joint readJoint(Elem& e) {
+    Joint j;
+    const std::string type = e.choice("type", {"free", "ground", "rigid", "pin"}, std::nullopt);
+    j.type = type == "free" ? JointType::Free
+           : type == "ground" ? JointType::Ground
+           : type == "rigid" ? JointType::Rigid : JointType::Pin;
+    j.location = e.vec3("location", kLength, Vec3{});
+    j.orientation = e.vec3("orientation", kAngle, Vec3{});
+    if (j.type == JointType::Pin) {
+        j.axis = e.vec3("axis", kDimless, std::nullopt);
+        const double n = std::sqrt(j.axis.x * j.axis.x + j.axis.y * j.axis.y + j.axis.z * j.axis.z);
+        if (n < 1e-12) e.fail("pin axis must not be zero");
+        j.axis = Vec3{j.axis.x / n, j.axis.y / n, j.axis.z / n};
+        readSpring(e, j.spring);
+        j.initialAngle = e.quantity("initial_angle", kAngle, 0.0);
+        j.initialRate = e.quantity("initial_rate", kAngularRate, 0.0);
+    }
+    e.finish();
+    return j;
+}
+
+void readDrive(Elem& d, RotorDrive& drive) {
+    const std::string m = d.choice("mode", {"prescribed", "torque", "governor", "free"}, std::nullopt);
+    drive.mode = m == "prescribed" ? DriveMode::PrescribedSpeed : m == "torque" ? DriveMode::ConstantTorque
+               : m == "governor" ? DriveMode::Governor : DriveMode::Free;
+    drive.torque = d.quantity("torque", kTorque, 0.0);
+    drive.gain = d.quantity("gain", kRotDamping,
+                            drive.mode == DriveMode::Governor ? std::nullopt : std::optional<double>(0.0),
+                            "governor gain, N*m*s/rad");
+    drive.maxTorque = d.quantity("max_torque", kTorque, 1e300);
+    if (drive.gain < 0) d.fail("gain must not be negative");
+    d.finish();
+}
+
+void readControls(Elem& c, SwashplateControls& ctl) {
+    ctl.theta0 = c.quantity("theta0", kAngle, 0.0);
+    ctl.theta1s = c.quantity("theta1s", kAngle, 0.0);
+    ctl.theta1c = c.quantity("theta1c", kAngle, 0.0);
+    c.finish();
+}
+
+HingeRole roleFromString(Elem& e, const std::string& s) {
+    static const std::map<std::string, HingeRole> m = {
+        {"none", HingeRole::None}, {"flap", HingeRole::Flap}, {"lag", HingeRole::Lag},
+        {"pitch", HingeRole::Pitch}, {"teeter", HingeRole::Teeter},
+        {"segment_flap", HingeRole::SegmentFlap}, {"segment_lag", HingeRole::SegmentLag},
+        {"segment_torsion", HingeRole::SegmentTorsion}, {"shaft", HingeRole::Shaft}};
+    auto it = m.find(s);
+    if (it == m.end())
+        e.fail("attribute 'role' = '" + s + "': expected none, flap, lag, pitch, teeter, segment_flap, segment_lag, segment_torsion or shaft");
+    return it->second;
+}
+
+void readPart(Elem& e, const std::string& implicitParent, ModelDesc& model) {
+    PartDesc p;
+    p.sourceFile = e.ctx().file;
+    p.sourceLine = e.line();
+    p.name = e.attr("name");
+    auto parentAttr = e.optAttr("parent");
+    if (parentAttr && !implicitParent.empty() && *parentAttr != implicitParent)
+        e.fail("attribute 'parent' = '" + *parentAttr + "' contradicts the enclosing <part name=\"" + implicitParent + "\">");
+    if (!parentAttr && implicitParent.empty())
+        e.fail("missing required attribute 'parent' (a part name, or 'ground' for the root)");
+    p.parent = parentAttr ? *parentAttr : implicitParent;
+    const std::string kind = e.choice("kind", {"body", "hub", "hinge", "feathering", "segment"}, std::string("body"));
+    p.kind = kind == "body" ? PartKind::Body : kind == "hub" ? PartKind::Hub
+           : kind == "hinge" ? PartKind::Hinge : kind == "feathering" ? PartKind::Feathering : PartKind::Segment;
+    if (auto r = e.optAttr("role")) p.role = roleFromString(e, *r);
+    if (auto r = e.optAttr("rotor")) p.rotor = *r;
+    p.blade = e.intAttr("blade", -1);
+    p.segment = e.intAttr("segment", -1);
+    p.featheringActive = e.boolAttr("active", true);
+    auto j = e.child("joint");
+    if (!j) e.fail("missing required child <joint> (type free, ground, rigid or pin)");
+    p.joint = readJoint(*j);
+    p.mass = readMass(e, false);
+    if (p.kind == PartKind::Hub) {
+        if (p.rotor.empty()) e.fail("a hub part needs attribute 'rotor' (the rotor's name)");
+        RotorDesc r;
+        r.name = p.rotor;
+        r.hubPart = p.name;
+        r.sourceFile = p.sourceFile;
+        r.sourceLine = p.sourceLine;
+        r.bladeCount = e.intAttr("blades", std::nullopt);
+        r.direction = e.choice("direction", {"ccw", "cw"}, std::nullopt) == "ccw" ? 1 : -1;
+        r.radius = e.quantity("radius", kLength, std::nullopt);
+        r.speed = e.quantity("speed", kAngularRate, std::nullopt, "rated rotor speed");
+        if (auto d = e.child("drive")) readDrive(*d, r.drive);
+        if (auto c = e.child("controls")) readControls(*c, r.controls);
+        model.rotors.push_back(r);
+    }
+    if (p.joint.type == JointType::Free) {
+        if (auto init = e.child("initial")) {
+            model.initial.position = init->vec3("position", kLength, Vec3{});
+            model.initial.euler = init->vec3("attitude", kAngle, Vec3{});
+            model.initial.velocity = init->vec3("velocity", kVelocity, Vec3{});
+            model.initial.angularVelocity = init->vec3("angular_velocity", kAngularRate, Vec3{});
+            init->finish();
+        }
+    }
+    auto kids = e.children("part");
+    e.finish();
+    model.parts.push_back(p);
+    for (auto& k : kids) readPart(k, p.name, model);
+}
+
+HingeSpec readHinge(Elem& e) {
+    HingeSpec h;
+    h.line = e.line();
+    const std::string t = e.choice("type", {"flap", "lag", "feather", "teeter"}, std::nullopt);
+    h.type = t == "flap" ? HingeType::Flap : t == "lag" ? HingeType::Lag
+           : t == "feather" ? HingeType::Feather : HingeType::Teeter;
+    h.active = e.boolAttr("active", true);
+    h.offset = e.quantity("offset", kLength, h.type == HingeType::Teeter ? std::optional<double>(0.0) : std::nullopt,
+                          "distance of the hinge from the shaft axis");
+    readSpring(e, h.spring);
+    h.initialAngle = e.quantity("initial_angle", kAngle, 0.0);
+    h.initialRate = e.quantity("initial_rate", kAngularRate, 0.0);
+    h.mass = readMass(e, false);
+    e.finish();
+    return h;
+}
+
+BladeSpec readBlade(Elem& e) {
+    BladeSpec b;
+    b.line = e.line();
+    b.segments = e.intAttr("segments", 1);
+    if (b.segments < 1 || b.segments > 100) e.fail("attribute 'segments' must be 1..100");
+    if (auto el = e.optAttr("elastic")) {
+        std::istringstream ss(*el);
+        std::string w;
+        while (ss >> w) {
+            if (w == "flap") b.elasticFlap = true;
+            else if (w == "lag") b.elasticLag = true;
+            else if (w == "torsion") b.elasticTorsion = true;
+            else if (w == "none") {}
+            else e.fail("attribute 'elastic' word '" + w + "': expected flap, lag, torsion or none");
+        }
+    }
+    b.dampingFactor = e.quantity("structural_damping", kTime, 0.0,
+                                 "stiffness-proportional damping factor of the segment joints, c = factor*k");
+    if (b.dampingFactor < 0) e.fail("structural_damping must not be negative");
+    b.rootRadius = e.quantity("root", kLength, -1.0);
+    auto props = e.child("properties");
+    auto massEl = e.child("mass");
+    if (props && massEl) e.fail("give either <properties> (distributed) or <mass>/<first_moment>/<inertia> (lumped), not both");
+    if (massEl) {
+        b.lumped = true;
+        b.mass = massEl->values(kMass, 1)[0];
+        b.firstMoment = e.quantity("first_moment", kFirstMoment, std::nullopt, "S about the outermost hinge, kg*m");
+        b.flapInertia = e.quantity("inertia", kInertia, std::nullopt, "flap inertia about the outermost hinge, kg*m^2");
+        b.torsionInertia = e.quantity("torsion_inertia", kInertia, 0.0);
+        // a thin blade's chordwise mass adds the torsion inertia to the lag inertia
+        b.lagInertia = e.quantity("lag_inertia", kInertia, b.flapInertia + b.torsionInertia);
+        if (b.segments != 1) e.fail("a lumped blade (<mass>) has exactly one segment; use <properties> for segments");
+        if (b.elasticFlap || b.elasticLag || b.elasticTorsion) e.fail("a lumped blade cannot be elastic; use <properties>");
+    } else if (props) {
+        auto scale = [&](const char* a, const Dim& d) {
+            auto u = props->optAttr(a);
+            if (!u) return 1.0;
+            Parsed p;
+            std::string why;
+            if (!parseUnit(*u, p, why)) props->fail("bad unit in '" + std::string(a) + "': " + why);
+            if (p.dim != d) props->fail(std::string(a) + " '" + *u + "' is " + describe(p.dim) + ", expected " + describe(d));
+            return p.scale;
+        };
+        const double sr = scale("r_unit", kLength), sm = scale("mass_unit", kMassPerLength),
+                     se = scale("ei_unit", kBendingStiffness), si = scale("inertia_unit", kFirstMoment);
+        for (auto& st : props->children("station")) {
+            auto num = [&](const char* a, bool req) {
+                auto v = st.optAttr(a);
+                if (!v) {
+                    if (req) st.fail(std::string("missing required attribute '") + a + "'");
+                    return 0.0;
+                }
+                char* end = nullptr;
+                double x = std::strtod(v->c_str(), &end);
+                if (v->empty() || *end != '\0' || !std::isfinite(x))
+                    st.fail(std::string("attribute '") + a + "' = '" + *v + "' is not a finite number");
+                return x;
+            };
+            BladeStation s;
+            s.r = num("r", true) * sr;
+            s.mass = num("mass", true) * sm;
+            s.eiFlap = num("ei_flap", b.elasticFlap) * se;
+            s.eiLag = num("ei_lag", b.elasticLag) * se;
+            s.gj = num("gj", b.elasticTorsion) * se;
+            s.iTorsion = num("i_torsion", false) * si;
+            if (s.mass < 0) st.fail("mass per length must not be negative");
+            if (s.eiFlap < 0 || s.eiLag < 0 || s.gj < 0) st.fail("stiffness must not be negative");
+            if (!b.stations.empty() && s.r <= b.stations.back().r) st.fail("stations must have increasing r");
+            st.finish();
+            b.stations.push_back(s);
+        }
+        if (b.stations.size() < 2) props->fail("need at least two <station> rows");
+        props->finish();
+    } else {
+        e.fail("missing blade mass: give <mass>, <first_moment>, <inertia> (lumped) or <properties> with <station> rows");
+    }
+    e.finish();
+    return b;
+}
+
+void readRotor(Elem& e, ModelDesc& model) {
+    RotorSpec r;
+    r.file = e.ctx().file;
+    r.line = e.line();
+    r.name = e.attr("name");
+    r.parent = e.attr("parent");
+    r.blades = e.intAttr("blades", std::nullopt);
+    if (r.blades < 1 || r.blades > 12) e.fail("attribute 'blades' must be 1..12");
+    const std::string dir = e.choice("direction", {"ccw", "cw"}, std::nullopt);
+    r.direction = dir == "ccw" ? 1 : -1;
+    r.location = e.vec3("location", kLength, std::nullopt);
+    r.shaftTiltForward = e.quantity("shaft_tilt", kAngle, 0.0);
+    r.shaftTiltRight = e.quantity("shaft_tilt_lateral", kAngle, 0.0);
+    r.radius = e.quantity("radius", kLength, std::nullopt);
+    r.speed = e.quantity("speed", kAngularRate, std::nullopt, "rated rotor speed, rad/s or rpm");
+    r.initialAzimuth = e.quantity("initial_azimuth", kAngle, 0.0);
+    if (r.radius <= 0) e.fail("radius must be positive");
+    if (r.speed < 0) e.fail("speed must not be negative");
+    if (auto d = e.child("drive")) readDrive(*d, r.drive);
+    if (auto c = e.child("controls")) readControls(*c, r.controls);
+    auto hub = e.requireChild("hub", "hub mass and inertia");
+    r.hubMass = hub.quantity("mass", kMass, std::nullopt);
+    r.hubPolarInertia = hub.quantity("polar_inertia", kInertia, std::nullopt, "about the shaft");
+    r.hubTransverseInertia = hub.quantity("transverse_inertia", kInertia, r.hubPolarInertia / 2);
+    hub.finish();
+    for (auto& h : e.children("hinge")) r.hinges.push_back(readHinge(h));
+    auto bladeEl = e.child("blade");
+    if (!bladeEl) e.fail("missing required child <blade> (blade mass and structure)");
+    r.blade = readBlade(*bladeEl);
+    e.finish();
+    expandRotor(r, model);
+}
+
+void readSimulation(Elem& e, ModelDesc& model) {
+    auto& s = model.settings;
+    s.dt = e.quantity("dt", kTime, s.dt);
+    s.duration = e.quantity("duration", kTime, s.duration);
+    s.gravity = e.quantity("gravity", kAccel, s.gravity);
+    s.outputInterval = e.quantity("output_interval", kTime, 0.0);
+    if (auto i = e.optAttr("integrator")) {
+        try {
+            s.integrator = integratorFromString(*i);
+        } catch (const UsageError& ex) {
+            e.fail(ex.what());
+        }
+    }
+    if (s.dt <= 0) e.fail("dt must be positive");
+    if (s.duration < 0) e.fail("duration must not be negative");
+    e.finish();
+}
+
+void readMassChange(Elem& e, ModelDesc& model) {
+    MassChange c;
+    c.part = e.attr("part");
+    c.time = e.quantity("time", kTime, std::nullopt);
+    c.mass = readMass(e, true);
+    e.finish();
+    model.massChanges.push_back(c);
+}
+
+ModelDesc readDocument(tinyxml2::XMLDocument& doc, const Ctx& ctx) {
+    const XMLElement* root = doc.RootElement();
+    if (!root) throw ModelError(ctx.file, 1, "", "no root element; expected <rotorsim>");
+    if (std::string(root->Name()) != "rotorsim")
+        throw ModelError(ctx.file, root->GetLineNum(), root->Name(), "root element must be <rotorsim>");
+    Elem e(root, ctx);
+    ModelDesc model;
+    model.sourceFile = ctx.file;
+    model.name = e.attr("name");
+    const int version = e.intAttr("version", 1);
+    if (version != 1) e.fail("unsupported format version " + std::to_string(version) + "; this reader knows version 1");
+    if (auto s = e.child("simulation")) readSimulation(*s, model);
+    for (auto& p : e.children("part")) readPart(p, "", model);
+    for (auto& r : e.children("rotor")) readRotor(r, model);
+    for (auto& m : e.children("mass_change")) readMassChange(m, model);
+    e.finish();
+    checkModel(model);
+    return model;
+}
+
+ModelDesc parse(const std::string& text, const Ctx& ctx) {
+    tinyxml2::XMLDocument doc;
+    if (doc.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS) {
+        std::string msg = doc.ErrorStr() ? doc.ErrorStr() : "XML syntax error";
+        // tinyxml2's message repeats the line; keep the first sentence short
+        throw ModelError(ctx.file, doc.ErrorLineNum(), "", "XML syntax error: " + msg);
+    }
+    return readDocument(doc, ctx);
+}
+
+} // namespace
+
+ModelDesc loadModel(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw ModelError(path, 0, "", "cannot open model file");
+    std::stringstream ss;
+    ss << in.rdbuf();
+    Ctx ctx{path, fs::path(path).parent_path().string()};
+    return parse(ss.str(), ctx);
+}
+
+ModelDesc loadModelFromString(const std::string& xml, const std::string& sourceName) {
+    Ctx ctx{sourceName, fs::current_path().string()};
+    return parse(xml, ctx);
+}
+
+} // namespace rotorsim

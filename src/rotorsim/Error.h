@@ -1,0 +1,59 @@
+// rotorsim public API: error types. Plain C++.
+#pragma once
+#include <stdexcept>
+#include <string>
+
+namespace rotorsim {
+
+/// A model file (or a description built in C++) is malformed. what() is one
+/// line: "FILE:LINE: <element>: what was wrong and what was expected".
+class ModelError : public std::runtime_error {
+public:
+    ModelError(const std::string& file, int line, const std::string& element,
+               const std::string& message)
+        : std::runtime_error(format(file, line, element, message)),
+          m_file(file), m_line(line), m_element(element), m_message(message) {}
+    const std::string& getFile() const { return m_file; }
+    int getLine() const { return m_line; }
+    const std::string& getElement() const { return m_element; }
+    const std::string& getMessage() const { return m_message; }
+
+private:
+    static std::string format(const std::string& file, int line,
+                              const std::string& element, const std::string& msg) {
+        std::string s = file.empty() ? std::string("<model>") : file;
+        if (line > 0) s += ":" + std::to_string(line);
+        s += ": ";
+        if (!element.empty()) s += "<" + element + ">: ";
+        return s + msg;
+    }
+    std::string m_file;
+    int m_line;
+    std::string m_element;
+    std::string m_message;
+};
+
+/// The simulation became non-finite. what() names the time and the state
+/// variable that blew up.
+class DivergenceError : public std::runtime_error {
+public:
+    DivergenceError(double time, const std::string& variable, const std::string& detail)
+        : std::runtime_error("simulation diverged at t = " + std::to_string(time) +
+                             " s: state variable '" + variable + "' " + detail),
+          m_time(time), m_variable(variable) {}
+    double getTime() const { return m_time; }
+    const std::string& getVariable() const { return m_variable; }
+
+private:
+    double m_time;
+    std::string m_variable;
+};
+
+/// A request that does not fit the running simulation (unknown channel,
+/// unknown part, bad value).
+class UsageError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+} // namespace rotorsim

@@ -1,0 +1,179 @@
+// rotorsim public API: the checked model description. Plain C++ (no Simbody,
+// no Eigen). SI units and radians throughout; frames in monogram notation.
+//
+// A description is what a model file reads into, and what build() turns into
+// a running simulation. It can also be filled in from C++ and then checked
+// with checkModel().
+#pragma once
+#include <array>
+#include <string>
+#include <vector>
+
+namespace rotorsim {
+
+struct Vec3 {
+    double x = 0, y = 0, z = 0;
+};
+
+/// A 1-D table y(x), x strictly increasing; linear interpolation, clamped at
+/// the ends.
+struct Table1 {
+    std::vector<double> x, y;
+    bool empty() const { return x.empty(); }
+    double eval(double xq) const;
+};
+
+/// Mass properties of one part, in the part's own frame P: mass [kg], centre
+/// of mass p_PC_P [m], inertia about the centre of mass [kg m^2] expressed in P.
+struct MassProperties {
+    double mass = 0;
+    Vec3 com;
+    double Ixx = 0, Iyy = 0, Izz = 0, Ixy = 0, Ixz = 0, Iyz = 0;
+};
+
+enum class JointType {
+    Free,   ///< 6 DOF relative to the parent (the root part)
+    Ground, ///< welded to the ground (a test stand)
+    Rigid,  ///< welded to the parent part
+    Pin     ///< one rotational DOF about an axis
+};
+
+enum class PartKind {
+    Body,       ///< plain rigid body (fuselage, pylon, ...)
+    Hub,        ///< rotor hub: rotates about the shaft, takes drive torque
+    Hinge,      ///< flap, lag, teeter or any-axis hinge; may be massless
+    Feathering, ///< pitches every part outboard of it; follows the swashplate
+    Segment     ///< rigid blade segment joined to the previous by a spring hinge
+};
+
+/// What a hinge coordinate means, for channels and for the swashplate.
+enum class HingeRole { None, Flap, Lag, Pitch, Teeter, SegmentFlap, SegmentLag, SegmentTorsion, Shaft };
+
+/// Spring, damper and stops on one pin joint. Torque on the child about the
+/// joint axis: -k (q - q0) - c qdot - D(qdot) + stop torque.
+struct HingeSpring {
+    double stiffness = 0;  ///< k [N m/rad]
+    double restAngle = 0;  ///< q0 [rad]
+    double damping = 0;    ///< c [N m s/rad]
+    /// Nonlinear damper: axial force [N] vs. stroke rate [m/s] through a lever
+    /// arm [m] (torque = arm * F(arm * qdot)). Empty when not used.
+    Table1 damperForceVsRate;
+    double damperArm = 0;
+    bool hasStops = false;
+    double lowerStop = 0, upperStop = 0; ///< [rad]
+    double stopStiffness = 0;            ///< [N m/rad]
+    double stopDamping = 0;              ///< [N m s/rad], only while on a stop
+};
+
+struct Joint {
+    JointType type = JointType::Rigid;
+    Vec3 location;        ///< p_PJ_P: joint origin in the parent frame [m]
+    Vec3 orientation;     ///< joint frame J in P: body-fixed X-Y-Z rotations [rad]
+    Vec3 axis{0, 0, 1};   ///< pin axis, unit vector in J
+    HingeSpring spring;
+    double initialAngle = 0; ///< q at t = 0 [rad]
+    double initialRate = 0;  ///< qdot at t = 0 [rad/s]
+};
+
+/// Initial state of the free root: position of its origin in ground (NED)
+/// [m], Euler angles roll/pitch/yaw (3-2-1) [rad], velocity of the origin in
+/// ground [m/s] and angular velocity in the body frame [rad/s].
+struct RootInitial {
+    Vec3 position, euler, velocity, angularVelocity;
+};
+
+struct PartDesc {
+    std::string name;
+    std::string parent;          ///< "ground" for the root
+    PartKind kind = PartKind::Body;
+    Joint joint;
+    MassProperties mass;
+    HingeRole role = HingeRole::None;
+    std::string rotor;           ///< the rotor this part belongs to ("" if none)
+    int blade = -1;              ///< blade index 0..N-1 within the rotor, -1 if none
+    int segment = -1;            ///< segment index along the blade, -1 if none
+    bool featheringActive = true;
+    // where it came from, for error messages
+    std::string sourceFile;
+    int sourceLine = 0;
+};
+
+enum class DriveMode {
+    PrescribedSpeed, ///< hub speed held exactly (test stand / ideal governor)
+    ConstantTorque,  ///< constant drive torque
+    Governor,        ///< torque = base + gain * (speed_ref - speed), clamped
+    Free             ///< no drive torque: the rotor coasts
+};
+
+struct RotorDrive {
+    DriveMode mode = DriveMode::PrescribedSpeed;
+    double torque = 0;    ///< base torque [N m]
+    double gain = 0;      ///< governor gain [N m s/rad]
+    double maxTorque = 1e300; ///< governor torque limit [N m]
+};
+
+/// Swashplate controls of one rotor: theta = theta0 + theta1s sin(psi) +
+/// theta1c cos(psi), psi the blade azimuth (zero over the tail, increasing
+/// in the direction of rotation) [rad].
+struct SwashplateControls {
+    double theta0 = 0, theta1s = 0, theta1c = 0;
+};
+
+struct RotorDesc {
+    std::string name;
+    std::string hubPart;
+    int bladeCount = 0;
+    double radius = 0;      ///< [m]
+    double speed = 0;       ///< rated rotor speed [rad/s]
+    int direction = 1;      ///< +1 counter-clockwise seen from above, -1 clockwise
+    RotorDrive drive;
+    SwashplateControls controls;
+    std::vector<std::string> featheringParts; ///< one per blade, "" where none
+    std::string sourceFile;
+    int sourceLine = 0;
+};
+
+enum class IntegratorKind { RK4, RK3, SemiExplicitEuler2, RKMerson };
+
+struct SimulationSettings {
+    double dt = 1e-3;          ///< fixed step [s]
+    double duration = 5.0;     ///< default run length [s]
+    IntegratorKind integrator = IntegratorKind::RK4;
+    double gravity = 9.80665;  ///< [m/s^2], along ground +z (down)
+    double outputInterval = 0; ///< CSV row spacing [s]; 0 = every step
+};
+
+/// A scheduled change of one part's mass properties (ice, tip-cap loss).
+struct MassChange {
+    double time = 0;
+    std::string part;
+    MassProperties mass;
+};
+
+struct ModelDesc {
+    std::string name;
+    std::string sourceFile;
+    std::vector<PartDesc> parts;   ///< parents before children after checkModel()
+    std::vector<RotorDesc> rotors;
+    SimulationSettings settings;
+    RootInitial initial;
+    std::vector<MassChange> massChanges;
+
+    const PartDesc* findPart(const std::string& name) const;
+    PartDesc* updPart(const std::string& name);
+};
+
+/// Read and check a model file. Throws ModelError naming file, line and
+/// element on any malformed input.
+ModelDesc loadModel(const std::string& path);
+/// Same, from XML text; \p sourceName is used in error messages.
+ModelDesc loadModelFromString(const std::string& xml, const std::string& sourceName);
+/// Check a description (tree, masses, units already SI) and sort the parts so
+/// parents come first. Throws ModelError.
+void checkModel(ModelDesc& model);
+
+const char* toString(HingeRole role);
+const char* toString(IntegratorKind k);
+IntegratorKind integratorFromString(const std::string& s); ///< throws UsageError
+
+} // namespace rotorsim

@@ -1,0 +1,94 @@
+// rotorsim public API: a running simulation. Plain C++: Simbody stays behind
+// the implementation (pimpl), so hosts neither see Simbody headers nor
+// inherit its C++ standard requirements.
+//
+//   auto model = rotorsim::loadModel("models/uh60a_articulated.xml");
+//   rotorsim::Simulation sim(model);
+//   sim.setControl("main.theta0", 0.15);
+//   for (int i = 0; i < 1000; ++i) sim.step();
+//   double omega = sim.getChannel("main_omega_rad_s");
+#pragma once
+#include "rotorsim/Model.h"
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace rotorsim {
+
+struct SimulationOptions {
+    double dt = 0;                 ///< 0: the model's own step
+    int integrator = -1;           ///< -1: the model's own; else an IntegratorKind
+    std::string csvPath;           ///< "" = no CSV
+    double outputInterval = -1;    ///< <0: the model's own
+};
+
+/// Summary of one fixed-step run, for benchmarks.
+struct StepTiming {
+    long steps = 0;
+    double wallSeconds = 0;
+    double simSeconds = 0;
+    double p99StepMicroseconds = 0;
+};
+
+class Simulation {
+public:
+    explicit Simulation(const ModelDesc& model, const SimulationOptions& opts = {});
+    ~Simulation();
+    Simulation(const Simulation&) = delete;
+    Simulation& operator=(const Simulation&) = delete;
+
+    /// Advance one fixed step. Throws DivergenceError when the state goes
+    /// non-finite (the CSV written so far is flushed and kept).
+    void step();
+    /// Step until time >= t (within half a step).
+    void advanceTo(double t);
+    /// Run to t, timing every step.
+    StepTiming runTimed(double t);
+
+    double getTime() const;
+    double getStepSize() const;
+    long getStepCount() const;
+
+    /// Named output channels; every name ends in its unit (_m, _deg, _rad_s ...).
+    const std::vector<std::string>& getChannelNames() const;
+    /// Current value of a channel (throws UsageError on an unknown name).
+    double getChannel(const std::string& name) const;
+    /// All channel values, in the order of getChannelNames().
+    std::vector<double> getChannels() const;
+
+    /// Controls: "ROTOR.theta0", "ROTOR.theta1s", "ROTOR.theta1c" [rad],
+    /// "ROTOR.drive_torque" [N m], "ROTOR.speed_ref" [rad/s]. Settable while
+    /// running; takes effect at the next step.
+    void setControl(const std::string& name, double value);
+    double getControl(const std::string& name) const;
+    std::vector<std::string> getControlNames() const;
+
+    /// Change a part's mass properties while running (ice, tip-cap loss).
+    /// Time and state are kept.
+    void setMassProperties(const std::string& part, const MassProperties& mass);
+    MassProperties getMassProperties(const std::string& part) const;
+
+    /// Total mechanical energy (kinetic + gravity + hinge springs) [J].
+    double calcTotalEnergy() const;
+    /// System angular momentum about the system mass centre, in ground [kg m^2/s].
+    Vec3 calcAngularMomentum() const;
+    /// System linear momentum in ground [kg m/s].
+    Vec3 calcLinearMomentum() const;
+
+    const ModelDesc& getModel() const;
+    /// Flush the CSV file.
+    void flush();
+
+    /// Number of bodies in the multibody tree (ground excluded), and of
+    /// generalized speeds.
+    int getNumBodies() const;
+    int getNumMobilities() const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> m_impl;
+};
+
+} // namespace rotorsim

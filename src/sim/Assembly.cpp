@@ -1,0 +1,207 @@
+#include "sim/Assembly.h"
+
+#include "rotorsim/Error.h"
+
+#include <cmath>
+
+namespace rotorsim {
+
+using namespace SimTK;
+
+namespace {
+
+SimTK::Vec3 toVec(const rotorsim::Vec3& v) { return SimTK::Vec3(v.x, v.y, v.z); }
+
+Rotation xyz(const rotorsim::Vec3& a) {
+    return Rotation(BodyRotationSequence, a.x, XAxis, a.y, YAxis, a.z, ZAxis);
+}
+
+/// Swashplate kinematics as a holonomic coordinate coupling:
+///   f(psi_hub, theta) = theta - (theta0 + theta1s sin(psi) + theta1c cos(psi)) = 0,
+///   psi = psi_hub + psi_blade0.
+/// It depends on the hub's own coordinate, which a time-only Motion cannot.
+class SwashplateCoupling : public SimTK::Function {
+public:
+    SwashplateCoupling(const RotorRuntime* rotor, double az0) : m_rotor(rotor), m_az0(az0) {}
+    Real calcValue(const Vector& x) const override {
+        const auto& c = m_rotor->controls;
+        const double psi = x[0] + m_az0;
+        return x[1] - (c.theta0 + c.theta1s * std::sin(psi) + c.theta1c * std::cos(psi));
+    }
+    Real calcDerivative(const Array_<int>& d, const Vector& x) const override {
+        const auto& c = m_rotor->controls;
+        const double psi = x[0] + m_az0;
+        const double s = std::sin(psi), co = std::cos(psi);
+        if (d.size() == 1) return d[0] == 0 ? -(c.theta1s * co - c.theta1c * s) : 1.0;
+        if (d.size() == 2 && d[0] == 0 && d[1] == 0) return c.theta1s * s + c.theta1c * co;
+        if (d.size() == 3 && d[0] == 0 && d[1] == 0 && d[2] == 0) return c.theta1s * co - c.theta1c * s;
+        return 0.0;
+    }
+    int getArgumentSize() const override { return 2; }
+    int getMaxDerivativeOrder() const override { return 3; }
+
+private:
+    const RotorRuntime* m_rotor;
+    double m_az0;
+};
+
+} // namespace
+
+SimTK::MassProperties toSimbody(const MassProperties& m) {
+    if (m.mass <= 0) return SimTK::MassProperties(0, SimTK::Vec3(0), Inertia(0));
+    const SimTK::Vec3 com = toVec(m.com);
+    const Inertia central(SimTK::Vec3(m.Ixx, m.Iyy, m.Izz), SimTK::Vec3(m.Ixy, m.Ixz, m.Iyz));
+    return SimTK::MassProperties(m.mass, com, central.shiftFromMassCenter(com, m.mass));
+}
+
+Assembly::Assembly(const ModelDesc& model) : m_model(model), matter(system), forces(system) {
+    forces.setNumberOfThreads(1);
+    const auto& ps = m_model.parts;
+    parts.resize(ps.size());
+    for (size_t i = 0; i < ps.size(); ++i) {
+        const auto& p = ps[i];
+        const Body::Rigid body(toSimbody(p.mass));
+        MobilizedBody parent = matter.Ground();
+        if (p.parent != "ground") {
+            const int pi = findPart(p.parent);
+            parent = matter.updMobilizedBody(parts[pi].mobod);
+        }
+        const Transform X_PJ(xyz(p.joint.orientation), toVec(p.joint.location));
+        const std::string& n = p.name;
+        bool welded = p.joint.type == JointType::Rigid ||
+                      (p.kind == PartKind::Feathering && !p.featheringActive);
+        MobilizedBodyIndex mbx;
+        if (p.joint.type == JointType::Free) {
+            MobilizedBody::Free mb(parent, Transform(), body, Transform());
+            mbx = mb.getMobilizedBodyIndex();
+            parts[i].isFree = true;
+            for (const char* s : {"qw", "qx", "qy", "qz", "x", "y", "z"}) qNames.push_back(n + "." + s);
+            for (const char* s : {"wx", "wy", "wz", "vx", "vy", "vz"}) uNames.push_back(n + "." + s);
+        } else if (p.joint.type == JointType::Ground || welded) {
+            MobilizedBody::Weld mb(parent, X_PJ, body, Transform());
+            mbx = mb.getMobilizedBodyIndex();
+        } else {
+            const UnitVec3 axis(toVec(p.joint.axis));
+            const Rotation R_JF(axis, ZAxis);
+            MobilizedBody::Pin mb(parent, X_PJ * Transform(R_JF), body, Transform(R_JF));
+            mbx = mb.getMobilizedBodyIndex();
+            parts[i].isPin = true;
+            qNames.push_back(n + ".angle");
+            uNames.push_back(n + ".rate");
+            const auto& s = p.joint.spring;
+            if (s.stiffness > 0 || s.damping > 0 || s.hasStops || !s.damperForceVsRate.empty())
+                pins.push_back(PinRuntime{mbx, s});
+        }
+        parts[i].mobod = mbx;
+    }
+
+    for (const auto& rd : m_model.rotors) {
+        RotorRuntime rt;
+        rt.desc = rd;
+        rt.controls = rd.controls;
+        rt.driveTorque = rd.drive.torque;
+        rt.speedRef = rd.speed;
+        const int hubIdx = findPart(rd.hubPart);
+        rt.hub = parts[hubIdx].mobod;
+        rt.feathering.resize(rd.bladeCount);
+        rt.azimuthOffset.assign(rd.bladeCount, 0.0);
+        rotors.push_back(rt);
+    }
+    // constraints need stable pointers into rotors: add them after the vector is complete
+    for (auto& rt : rotors) {
+        const auto& rd = rt.desc;
+        const int hubIdx = findPart(rd.hubPart);
+        for (int k = 0; k < rd.bladeCount; ++k) {
+            const std::string& fp = rd.featheringParts.size() > size_t(k) ? rd.featheringParts[k] : std::string();
+            if (fp.empty()) continue;
+            const int fi = findPart(fp);
+            // azimuth of the blade at hub q = 0: direction of the feathering frame's x axis in the hub frame
+            Transform X_HF;
+            for (int j = fi; j != hubIdx && j >= 0;) {
+                const auto& pj = m_model.parts[j];
+                X_HF = Transform(xyz(pj.joint.orientation), toVec(pj.joint.location)) * X_HF;
+                j = findPart(pj.parent);
+            }
+            const SimTK::Vec3 xdir = X_HF.R().x();
+            rt.azimuthOffset[k] = rd.direction * std::atan2(xdir[1], xdir[0]);
+            if (!parts[fi].isPin) continue; // feathering switched off
+            rt.feathering[k] = parts[fi].mobod;
+            Array_<MobilizedBodyIndex> bodies{rt.hub, parts[fi].mobod};
+            Array_<MobilizerQIndex> qs{MobilizerQIndex(0), MobilizerQIndex(0)};
+            Constraint::CoordinateCoupler(matter, new SwashplateCoupling(&rt, rt.azimuthOffset[k]), bodies, qs);
+            ++m_numConstraints;
+        }
+        if (rd.drive.mode == DriveMode::PrescribedSpeed) {
+            Motion::Steady(matter.updMobilizedBody(rt.hub), rd.speed * 1.0);
+        }
+        (void)hubIdx;
+    }
+
+    if (m_model.settings.gravity != 0)
+        Force::Gravity(forces, matter, UnitVec3(0, 0, 1), m_model.settings.gravity);
+    addHingeForces(*this);
+    addDriveForces(*this);
+    system.realizeTopology();
+}
+
+int Assembly::findPart(const std::string& name) const {
+    for (size_t i = 0; i < m_model.parts.size(); ++i)
+        if (m_model.parts[i].name == name) return static_cast<int>(i);
+    return -1;
+}
+
+State Assembly::makeInitialState() const {
+    State s = system.getDefaultState();
+    for (size_t i = 0; i < m_model.parts.size(); ++i) {
+        const auto& p = m_model.parts[i];
+        const auto& mb = matter.getMobilizedBody(parts[i].mobod);
+        if (parts[i].isPin) {
+            mb.setOneQ(s, 0, p.joint.initialAngle);
+            mb.setOneU(s, 0, p.joint.initialRate);
+        }
+    }
+    // pitch must start on the swashplate
+    for (const auto& rt : rotors) {
+        const auto& hub = matter.getMobilizedBody(rt.hub);
+        const double psiHub = hub.getOneQ(s, 0);
+        const double rate = hub.getOneU(s, 0);
+        for (size_t k = 0; k < rt.feathering.size(); ++k) {
+            if (!rt.feathering[k].isValid()) continue;
+            const double psi = psiHub + rt.azimuthOffset[k];
+            const auto& c = rt.controls;
+            const auto& f = matter.getMobilizedBody(rt.feathering[k]);
+            f.setOneQ(s, 0, c.theta0 + c.theta1s * std::sin(psi) + c.theta1c * std::cos(psi));
+            f.setOneU(s, 0, rate * (c.theta1s * std::cos(psi) - c.theta1c * std::sin(psi)));
+        }
+    }
+    for (size_t i = 0; i < m_model.parts.size(); ++i) {
+        if (!parts[i].isFree) continue;
+        const auto& in = m_model.initial;
+        const Rotation R_GB(BodyRotationSequence, in.euler.z, ZAxis, in.euler.y, YAxis, in.euler.x, XAxis);
+        const auto& mb = matter.getMobilizedBody(parts[i].mobod);
+        mb.setQToFitTransform(s, Transform(R_GB, toVec(in.position)));
+        mb.setUToFitVelocity(s, SpatialVec(R_GB * toVec(in.angularVelocity), toVec(in.velocity)));
+    }
+    system.realize(s, Stage::Position);
+    if (m_numConstraints > 0) system.project(s, 1e-10);
+    system.realize(s, Stage::Velocity);
+    return s;
+}
+
+State Assembly::changeMass(const std::string& part, const MassProperties& m, const State& old) {
+    const int i = findPart(part);
+    if (i < 0) throw UsageError("unknown part '" + part + "'");
+    if (m.mass < 0 || !std::isfinite(m.mass)) throw UsageError("mass of '" + part + "' must be finite and not negative");
+    m_model.parts[i].mass = m;
+    matter.updMobilizedBody(parts[i].mobod).setDefaultMassProperties(toSimbody(m));
+    system.realizeTopology();
+    State s = system.getDefaultState();
+    s.setTime(old.getTime());
+    s.updQ() = old.getQ();
+    s.updU() = old.getU();
+    if (old.getNZ() > 0) s.updZ() = old.getZ();
+    system.realize(s, Stage::Velocity);
+    return s;
+}
+
+} // namespace rotorsim

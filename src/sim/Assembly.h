@@ -1,0 +1,75 @@
+// Description -> Simbody multibody system. Private header: includes Simbody,
+// so only the simulation layer's sources include it.
+#pragma once
+#include "rotorsim/Model.h"
+
+#include <Simbody.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace rotorsim {
+
+/// Values the force adapters and constraints read while running. Owned by the
+/// Assembly; adapters hold a pointer. One per System (no globals).
+struct RotorRuntime {
+    RotorDesc desc;
+    SimTK::MobilizedBodyIndex hub;
+    std::vector<SimTK::MobilizedBodyIndex> feathering; ///< per blade, invalid if none
+    std::vector<double> azimuthOffset;                   ///< blade azimuth at hub q = 0 [rad]
+    SwashplateControls controls;
+    double driveTorque = 0; ///< base torque [N m]
+    double speedRef = 0;    ///< governor reference [rad/s]
+    mutable double lastDriveTorque = 0;
+};
+
+struct PinRuntime {
+    SimTK::MobilizedBodyIndex mobod;
+    HingeSpring spring;
+};
+
+struct BuiltPart {
+    SimTK::MobilizedBodyIndex mobod;
+    bool isPin = false;
+    bool isFree = false;
+};
+
+class Assembly {
+public:
+    explicit Assembly(const ModelDesc& model);
+    Assembly(const Assembly&) = delete;
+
+    /// Initial state: hinge angles and rates, root pose and velocity, hub speeds.
+    SimTK::State makeInitialState() const;
+    /// Change one part's mass properties; returns the new state with time, q,
+    /// u and z copied from \p old (the old state is invalid afterwards).
+    SimTK::State changeMass(const std::string& part, const MassProperties& m, const SimTK::State& old);
+
+    const ModelDesc& getModel() const { return m_model; }
+    int findPart(const std::string& name) const; ///< index into parts, -1 if none
+    bool hasConstraints() const { return m_numConstraints > 0; }
+
+    // Data first: the System's adapters point into it.
+    ModelDesc m_model;
+    std::vector<RotorRuntime> rotors;
+    std::vector<PinRuntime> pins;
+    std::vector<BuiltPart> parts; ///< parallel to m_model.parts
+
+    SimTK::MultibodySystem system;
+    SimTK::SimbodyMatterSubsystem matter;
+    SimTK::GeneralForceSubsystem forces;
+    std::vector<std::string> qNames, uNames; ///< state variable names, by q and u index
+
+private:
+    int m_numConstraints = 0;
+};
+
+SimTK::MassProperties toSimbody(const MassProperties& m);
+
+/// Force adapters (HingeForces.cpp): one for all hinge springs, dampers and
+/// stops; one for all rotor drive torques.
+void addHingeForces(Assembly& a);
+void addDriveForces(Assembly& a);
+
+} // namespace rotorsim

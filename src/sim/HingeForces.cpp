@@ -1,0 +1,104 @@
+// Force adapters for hinges and rotor drives. One Force::Custom loops over
+// every sprung hinge (no Simbody force per hinge); one over every rotor drive.
+#include "sim/Assembly.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace rotorsim {
+
+using namespace SimTK;
+
+namespace {
+
+/// Hinge torque on the child about the joint axis [N m]:
+///   -k (q - q0) - c qdot - arm * F(arm * qdot) + stop torque,
+/// F the tabulated damper force vs stroke rate, odd-extended when the table
+/// starts at zero rate. Stops: -ks (q - limit) - cs qdot while beyond a limit.
+class HingeForceImpl : public Force::Custom::Implementation {
+public:
+    explicit HingeForceImpl(const Assembly* a) : m_a(a) {}
+
+    void calcForce(const State& s, Vector_<SpatialVec>&, Vector_<SimTK::Vec3>&, Vector& mobilityForces) const override {
+        for (const auto& p : m_a->pins) {
+            const auto& mb = m_a->matter.getMobilizedBody(p.mobod);
+            const double q = mb.getOneQ(s, 0), u = mb.getOneU(s, 0);
+            const auto& sp = p.spring;
+            double tau = -sp.stiffness * (q - sp.restAngle) - sp.damping * u;
+            if (!sp.damperForceVsRate.empty()) tau -= sp.damperArm * damperForce(sp, sp.damperArm * u);
+            if (sp.hasStops) {
+                if (q > sp.upperStop) tau -= sp.stopStiffness * (q - sp.upperStop) + sp.stopDamping * u;
+                else if (q < sp.lowerStop) tau -= sp.stopStiffness * (q - sp.lowerStop) + sp.stopDamping * u;
+            }
+            mb.applyOneMobilityForce(s, 0, tau, mobilityForces);
+        }
+    }
+
+    Real calcPotentialEnergy(const State& s) const override {
+        double pe = 0;
+        for (const auto& p : m_a->pins) {
+            const double q = m_a->matter.getMobilizedBody(p.mobod).getOneQ(s, 0);
+            const auto& sp = p.spring;
+            pe += 0.5 * sp.stiffness * (q - sp.restAngle) * (q - sp.restAngle);
+            if (sp.hasStops) {
+                if (q > sp.upperStop) pe += 0.5 * sp.stopStiffness * (q - sp.upperStop) * (q - sp.upperStop);
+                else if (q < sp.lowerStop) pe += 0.5 * sp.stopStiffness * (q - sp.lowerStop) * (q - sp.lowerStop);
+            }
+        }
+        return pe;
+    }
+
+    static double damperForce(const HingeSpring& sp, double rate) {
+        const auto& t = sp.damperForceVsRate;
+        if (t.x.front() >= 0) { // table for rates >= 0: odd extension
+            const double f = t.eval(std::fabs(rate));
+            return rate >= 0 ? f : -f;
+        }
+        return t.eval(rate);
+    }
+
+private:
+    const Assembly* m_a;
+};
+
+/// Drive torque on each rotor hub: constant, or a proportional governor
+/// torque = base + gain (speed_ref - speed), limited to [0, max].
+class DriveForceImpl : public Force::Custom::Implementation {
+public:
+    explicit DriveForceImpl(const Assembly* a) : m_a(a) {}
+    void calcForce(const State& s, Vector_<SpatialVec>&, Vector_<SimTK::Vec3>&, Vector& mobilityForces) const override {
+        for (const auto& r : m_a->rotors) {
+            const auto& mb = m_a->matter.getMobilizedBody(r.hub);
+            double tau = 0;
+            switch (r.desc.drive.mode) {
+            case DriveMode::ConstantTorque: tau = r.driveTorque; break;
+            case DriveMode::Governor:
+                tau = r.driveTorque + r.desc.drive.gain * (r.speedRef - mb.getOneU(s, 0));
+                tau = std::clamp(tau, 0.0, r.desc.drive.maxTorque);
+                break;
+            default: break;
+            }
+            r.lastDriveTorque = tau;
+            if (tau != 0) mb.applyOneMobilityForce(s, 0, tau, mobilityForces);
+        }
+    }
+    Real calcPotentialEnergy(const State&) const override { return 0; }
+
+private:
+    const Assembly* m_a;
+};
+
+} // namespace
+
+void addHingeForces(Assembly& a) {
+    if (!a.pins.empty()) Force::Custom(a.forces, new HingeForceImpl(&a));
+}
+
+void addDriveForces(Assembly& a) {
+    bool any = false;
+    for (const auto& r : a.rotors)
+        any = any || r.desc.drive.mode == DriveMode::ConstantTorque || r.desc.drive.mode == DriveMode::Governor;
+    if (any) Force::Custom(a.forces, new DriveForceImpl(&a));
+}
+
+} // namespace rotorsim

@@ -1,0 +1,105 @@
+#include "sim/Integrators.h"
+
+namespace rotorsim {
+
+using namespace SimTK;
+
+namespace {
+
+constexpr double kProjectionTolerance = 1e-10; // constraint error left after a step [rad]
+
+class RK4Stepper : public Stepper {
+public:
+    RK4Stepper(const MultibodySystem& sys, bool constraints) : m_sys(sys), m_constraints(constraints) {}
+    void initialize(const State& s) override {
+        m_state = s;
+        m_sys.realize(m_state, Stage::Velocity);
+    }
+    const State& getState() const override { return m_state; }
+    int getStagesPerStep() const override { return 4; }
+
+    void step(double h) override {
+        const double t0 = m_state.getTime();
+        m_y0 = m_state.getY();
+        eval(t0, m_y0, m_k1);
+        m_tmp = m_y0 + (0.5 * h) * m_k1;
+        eval(t0 + 0.5 * h, m_tmp, m_k2);
+        m_tmp = m_y0 + (0.5 * h) * m_k2;
+        eval(t0 + 0.5 * h, m_tmp, m_k3);
+        m_tmp = m_y0 + h * m_k3;
+        eval(t0 + h, m_tmp, m_k4);
+        m_tmp = m_y0 + (h / 6.0) * (m_k1 + 2.0 * m_k2 + 2.0 * m_k3 + m_k4);
+        m_state.setTime(t0 + h);
+        m_state.updY() = m_tmp;
+        m_sys.prescribe(m_state);
+        if (m_constraints) m_sys.project(m_state, kProjectionTolerance);
+        m_sys.realize(m_state, Stage::Velocity);
+    }
+
+private:
+    void eval(double t, const Vector& y, Vector& ydot) {
+        m_state.setTime(t);
+        m_state.updY() = y;
+        m_sys.prescribe(m_state);
+        m_sys.realize(m_state, Stage::Acceleration);
+        ydot = m_state.getYDot();
+    }
+
+    const MultibodySystem& m_sys;
+    bool m_constraints;
+    State m_state;
+    Vector m_y0, m_k1, m_k2, m_k3, m_k4, m_tmp;
+};
+
+template <class Integ>
+class SimbodyStepper : public Stepper {
+public:
+    SimbodyStepper(const MultibodySystem& sys, int stages) : m_sys(sys), m_stages(stages) {}
+    void initialize(const State& s) override {
+        m_integ = std::make_unique<Integ>(m_sys);
+        m_integ->setConstraintTolerance(1e-9);
+        m_integ->setAllowInterpolation(false);
+        m_integ->setReturnEveryInternalStep(false);
+        m_h = 0;
+        m_initState = s;
+        m_initialized = false;
+    }
+    const State& getState() const override { return m_initialized ? m_integ->getState() : m_initState; }
+    int getStagesPerStep() const override { return m_stages; }
+    void step(double h) override {
+        if (!m_initialized || h != m_h) {
+            const State s = m_initialized ? m_integ->getState() : m_initState;
+            m_integ = std::make_unique<Integ>(m_sys);
+            m_integ->setFixedStepSize(h);
+            m_integ->setConstraintTolerance(1e-9);
+            m_integ->setAllowInterpolation(false);
+            m_integ->initialize(s);
+            m_h = h;
+            m_initialized = true;
+        }
+        const double target = m_integ->getTime() + h;
+        m_integ->stepTo(target);
+    }
+
+private:
+    const MultibodySystem& m_sys;
+    int m_stages;
+    std::unique_ptr<Integ> m_integ;
+    State m_initState;
+    double m_h = 0;
+    bool m_initialized = false;
+};
+
+} // namespace
+
+std::unique_ptr<Stepper> makeStepper(IntegratorKind kind, const MultibodySystem& system, bool hasConstraints) {
+    switch (kind) {
+    case IntegratorKind::RK4: return std::make_unique<RK4Stepper>(system, hasConstraints);
+    case IntegratorKind::RK3: return std::make_unique<SimbodyStepper<RungeKutta3Integrator>>(system, 3);
+    case IntegratorKind::SemiExplicitEuler2: return std::make_unique<SimbodyStepper<SemiExplicitEuler2Integrator>>(system, 2);
+    case IntegratorKind::RKMerson: return std::make_unique<SimbodyStepper<RungeKuttaMersonIntegrator>>(system, 5);
+    }
+    return std::make_unique<RK4Stepper>(system, hasConstraints);
+}
+
+} // namespace rotorsim

@@ -1,0 +1,28 @@
+// Fixed-step time integration of the Simbody system. Each stepper owns the
+// current State. RK4 is our own classic 4-stage Runge-Kutta over y = (q,u,z)
+// followed by constraint projection; the others wrap Simbody's integrators
+// with a fixed step.
+#pragma once
+#include "rotorsim/Model.h"
+
+#include <Simbody.h>
+
+#include <memory>
+
+namespace rotorsim {
+
+class Stepper {
+public:
+    virtual ~Stepper() = default;
+    /// Take over \p s as the current state (start, or after a mass change).
+    virtual void initialize(const SimTK::State& s) = 0;
+    /// Advance the current state by h.
+    virtual void step(double h) = 0;
+    virtual const SimTK::State& getState() const = 0;
+    /// Number of derivative evaluations per step (for documentation/bench).
+    virtual int getStagesPerStep() const = 0;
+};
+
+std::unique_ptr<Stepper> makeStepper(IntegratorKind kind, const SimTK::MultibodySystem& system, bool hasConstraints);
+
+} // namespace rotorsim

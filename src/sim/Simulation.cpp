@@ -1,0 +1,342 @@
+#include "rotorsim/Simulation.h"
+
+#include "rotorsim/Error.h"
+#include "sim/Assembly.h"
+#include "sim/Integrators.h"
+#include "sim/Recorder.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <functional>
+#include <map>
+
+namespace rotorsim {
+
+using namespace SimTK;
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kRad2Deg = 180.0 / kPi;
+constexpr double kBlowUp = 1e10; // |state| beyond this counts as diverged (SI units)
+
+std::string segmentChannel(const PartDesc& p) {
+    const char* dof = p.role == HingeRole::SegmentLag ? "lag" : p.role == HingeRole::SegmentTorsion ? "torsion" : "flap";
+    return p.rotor + "_b" + std::to_string(p.blade + 1) + "_s" + std::to_string(p.segment + 1) + "_" + dof + "_deg";
+}
+} // namespace
+
+struct Simulation::Impl {
+    explicit Impl(const ModelDesc& model) : asmb(model) {}
+    Assembly asmb;
+    std::unique_ptr<Stepper> stepper;
+    double dt = 1e-3;
+    double outputInterval = 0;
+    double nextOutput = 0;
+    long steps = 0;
+    std::vector<std::string> channelNames;
+    std::vector<std::function<double(const State&)>> channelFns;
+    std::map<std::string, size_t> channelIndex;
+    Recorder recorder;
+    std::vector<MassChange> pending;
+
+    const State& state() const { return stepper->getState(); }
+
+    void addChannel(const std::string& name, std::function<double(const State&)> fn) {
+        channelIndex[name] = channelNames.size();
+        channelNames.push_back(name);
+        channelFns.push_back(std::move(fn));
+    }
+
+    void buildChannels() {
+        const auto& matter = asmb.matter;
+        addChannel("time_s", [](const State& s) { return s.getTime(); });
+        const auto& model = asmb.getModel();
+        for (size_t i = 0; i < model.parts.size(); ++i) {
+            if (!asmb.parts[i].isFree) continue;
+            const MobilizedBodyIndex mbx = asmb.parts[i].mobod;
+            auto pos = [&matter, mbx](int k) {
+                return [&matter, mbx, k](const State& s) -> double { return matter.getMobilizedBody(mbx).getBodyOriginLocation(s)[k]; };
+            };
+            auto vel = [&matter, mbx](int k) {
+                return [&matter, mbx, k](const State& s) -> double { return matter.getMobilizedBody(mbx).getBodyOriginVelocity(s)[k]; };
+            };
+            auto eul = [&matter, mbx](int k) {
+                return [&matter, mbx, k](const State& s) -> double {
+                    const SimTK::Vec3 a = matter.getMobilizedBody(mbx).getBodyRotation(s).convertThreeAxesRotationToThreeAngles(
+                        BodyRotationSequence, ZAxis, YAxis, XAxis);
+                    return a[2 - k] * kRad2Deg; // (psi, theta, phi) -> phi, theta, psi
+                };
+            };
+            auto rate = [&matter, mbx](int k) {
+                return [&matter, mbx, k](const State& s) -> double {
+                    const auto& mb = matter.getMobilizedBody(mbx);
+                    return (~mb.getBodyRotation(s) * mb.getBodyAngularVelocity(s))[k] * kRad2Deg;
+                };
+            };
+            addChannel("x_m", pos(0));
+            addChannel("y_m", pos(1));
+            addChannel("z_m", pos(2));
+            addChannel("vn_m_s", vel(0));
+            addChannel("ve_m_s", vel(1));
+            addChannel("vd_m_s", vel(2));
+            addChannel("phi_deg", eul(0));
+            addChannel("theta_deg", eul(1));
+            addChannel("psi_deg", eul(2));
+            addChannel("p_deg_s", rate(0));
+            addChannel("q_deg_s", rate(1));
+            addChannel("r_deg_s", rate(2));
+        }
+        for (const auto& r : asmb.rotors) {
+            const MobilizedBodyIndex hub = r.hub;
+            const RotorRuntime* rp = &r;
+            const std::string n = r.desc.name;
+            addChannel(n + "_azimuth_deg", [&matter, hub](const State& s) {
+                double a = std::fmod(matter.getMobilizedBody(hub).getOneQ(s, 0), 2 * kPi);
+                if (a < 0) a += 2 * kPi;
+                return a * kRad2Deg;
+            });
+            addChannel(n + "_revs", [&matter, hub](const State& s) {
+                return std::floor(matter.getMobilizedBody(hub).getOneQ(s, 0) / (2 * kPi));
+            });
+            addChannel(n + "_omega_rad_s", [&matter, hub](const State& s) { return matter.getMobilizedBody(hub).getOneU(s, 0); });
+            addChannel(n + "_rpm", [&matter, hub](const State& s) {
+                return matter.getMobilizedBody(hub).getOneU(s, 0) * 60 / (2 * kPi);
+            });
+            addChannel(n + "_drive_torque_N_m", [rp](const State&) { return rp->lastDriveTorque; });
+        }
+        for (size_t i = 0; i < model.parts.size(); ++i) {
+            const auto& p = model.parts[i];
+            if (!asmb.parts[i].isPin || p.role == HingeRole::Shaft) continue;
+            const bool seg = p.role == HingeRole::SegmentFlap || p.role == HingeRole::SegmentLag ||
+                             p.role == HingeRole::SegmentTorsion;
+            const std::string name = seg && p.blade >= 0 && p.segment >= 0 ? segmentChannel(p) : p.name + "_deg";
+            const MobilizedBodyIndex mbx = asmb.parts[i].mobod;
+            addChannel(name, [&matter, mbx](const State& s) { return matter.getMobilizedBody(mbx).getOneQ(s, 0) * kRad2Deg; });
+        }
+    }
+
+    std::vector<double> values() const {
+        const State& s = state();
+        std::vector<double> v(channelFns.size());
+        for (size_t i = 0; i < v.size(); ++i) v[i] = channelFns[i](s);
+        return v;
+    }
+
+    void record(bool force = false) {
+        if (!recorder.isOpen()) return;
+        const double t = state().getTime();
+        if (!force && t + 0.5 * dt < nextOutput) return;
+        recorder.write(values());
+        nextOutput = outputInterval > 0 ? nextOutput + outputInterval : t;
+        if (outputInterval > 0 && nextOutput < t) nextOutput = t + outputInterval;
+    }
+
+    std::string stateVarName(int yi) const {
+        const State& s = state();
+        const int nq = s.getNQ(), nu = s.getNU();
+        if (yi < nq) return yi < int(asmb.qNames.size()) ? asmb.qNames[yi] : "q[" + std::to_string(yi) + "]";
+        if (yi < nq + nu) {
+            const int ui = yi - nq;
+            return ui < int(asmb.uNames.size()) ? asmb.uNames[ui] : "u[" + std::to_string(ui) + "]";
+        }
+        return "z[" + std::to_string(yi - nq - nu) + "]";
+    }
+
+    // First non-finite or blown-up entry of y, or -1.
+    int findBadState() const {
+        const Vector& y = state().getY();
+        for (int i = 0; i < y.size(); ++i)
+            if (!std::isfinite(y[i])) return i;
+        for (int i = 0; i < y.size(); ++i)
+            if (std::fabs(y[i]) > kBlowUp) return i;
+        return -1;
+    }
+
+    [[noreturn]] void diverged(double t, const std::string& extra) {
+        recorder.flush();
+        const int bad = findBadState();
+        if (bad >= 0) {
+            const double v = state().getY()[bad];
+            throw DivergenceError(t, stateVarName(bad), std::string(std::isfinite(v) ? "blew up to " + std::to_string(v) : "became non-finite") + extra);
+        }
+        throw DivergenceError(t, "(integrator)", "failed" + extra);
+    }
+
+    void applyPendingMassChanges() {
+        const double t = state().getTime();
+        while (!pending.empty() && pending.front().time <= t + 0.5 * dt) {
+            const MassChange c = pending.front();
+            pending.erase(pending.begin());
+            setMass(c.part, c.mass);
+        }
+    }
+
+    void setMass(const std::string& part, const MassProperties& m) {
+        State ns = asmb.changeMass(part, m, state());
+        stepper->initialize(ns);
+    }
+
+    void doStep() {
+        applyPendingMassChanges();
+        const double t = state().getTime();
+        try {
+            stepper->step(dt);
+        } catch (const std::exception& e) {
+            diverged(t + dt, std::string(" (") + e.what() + ")");
+        }
+        ++steps;
+        if (findBadState() >= 0) diverged(state().getTime(), "");
+        record();
+    }
+};
+
+Simulation::Simulation(const ModelDesc& model, const SimulationOptions& opts) : m_impl(std::make_unique<Impl>(model)) {
+    auto& im = *m_impl;
+    const auto& set = model.settings;
+    im.dt = opts.dt > 0 ? opts.dt : set.dt;
+    im.outputInterval = opts.outputInterval >= 0 ? opts.outputInterval : set.outputInterval;
+    const IntegratorKind kind = opts.integrator >= 0 ? static_cast<IntegratorKind>(opts.integrator) : set.integrator;
+    bool hasFree = false;
+    for (const auto& p : im.asmb.parts) hasFree = hasFree || p.isFree;
+    im.stepper = makeStepper(kind, im.asmb.system, im.asmb.hasConstraints() || hasFree);
+    im.stepper->initialize(im.asmb.makeInitialState());
+    im.pending = model.massChanges;
+    std::sort(im.pending.begin(), im.pending.end(), [](const MassChange& a, const MassChange& b) { return a.time < b.time; });
+    im.buildChannels();
+    if (!opts.csvPath.empty()) {
+        im.recorder.open(opts.csvPath, im.channelNames);
+        im.record(true);
+    }
+}
+
+Simulation::~Simulation() {
+    if (m_impl) m_impl->recorder.flush();
+}
+
+void Simulation::step() { m_impl->doStep(); }
+
+void Simulation::advanceTo(double t) {
+    while (getTime() + 0.5 * m_impl->dt < t) m_impl->doStep();
+}
+
+StepTiming Simulation::runTimed(double t) {
+    using clock = std::chrono::steady_clock;
+    std::vector<double> us;
+    const double t0 = getTime();
+    const auto w0 = clock::now();
+    while (getTime() + 0.5 * m_impl->dt < t) {
+        const auto a = clock::now();
+        m_impl->doStep();
+        us.push_back(std::chrono::duration<double, std::micro>(clock::now() - a).count());
+    }
+    StepTiming r;
+    r.wallSeconds = std::chrono::duration<double>(clock::now() - w0).count();
+    r.simSeconds = getTime() - t0;
+    r.steps = static_cast<long>(us.size());
+    if (!us.empty()) {
+        std::sort(us.begin(), us.end());
+        r.p99StepMicroseconds = us[std::min(us.size() - 1, static_cast<size_t>(0.99 * us.size()))];
+    }
+    return r;
+}
+
+double Simulation::getTime() const { return m_impl->state().getTime(); }
+double Simulation::getStepSize() const { return m_impl->dt; }
+long Simulation::getStepCount() const { return m_impl->steps; }
+const std::vector<std::string>& Simulation::getChannelNames() const { return m_impl->channelNames; }
+
+double Simulation::getChannel(const std::string& name) const {
+    auto it = m_impl->channelIndex.find(name);
+    if (it == m_impl->channelIndex.end()) throw UsageError("unknown channel '" + name + "'");
+    return m_impl->channelFns[it->second](m_impl->state());
+}
+
+std::vector<double> Simulation::getChannels() const { return m_impl->values(); }
+
+namespace {
+double* findControl(std::vector<RotorRuntime>& rotors, const std::string& name) {
+    const auto dot = name.find('.');
+    if (dot == std::string::npos) return nullptr;
+    const std::string rotor = name.substr(0, dot), what = name.substr(dot + 1);
+    for (auto& r : rotors) {
+        if (r.desc.name != rotor) continue;
+        if (what == "theta0") return &r.controls.theta0;
+        if (what == "theta1s") return &r.controls.theta1s;
+        if (what == "theta1c") return &r.controls.theta1c;
+        if (what == "drive_torque") return &r.driveTorque;
+        if (what == "speed_ref") return &r.speedRef;
+    }
+    return nullptr;
+}
+} // namespace
+
+void Simulation::setControl(const std::string& name, double value) {
+    double* c = findControl(m_impl->asmb.rotors, name);
+    if (!c) throw UsageError("unknown control '" + name + "'");
+    if (!std::isfinite(value)) throw UsageError("control '" + name + "' must be finite");
+    *c = value;
+    // put the blades back on the swashplate at once
+    if (m_impl->asmb.hasConstraints()) {
+        State s = m_impl->state();
+        m_impl->asmb.system.project(s, 1e-10);
+        m_impl->stepper->initialize(s);
+    }
+}
+
+double Simulation::getControl(const std::string& name) const {
+    double* c = findControl(m_impl->asmb.rotors, name);
+    if (!c) throw UsageError("unknown control '" + name + "'");
+    return *c;
+}
+
+std::vector<std::string> Simulation::getControlNames() const {
+    std::vector<std::string> out;
+    for (const auto& r : m_impl->asmb.rotors)
+        for (const char* w : {"theta0", "theta1s", "theta1c", "drive_torque", "speed_ref"}) out.push_back(r.desc.name + "." + w);
+    return out;
+}
+
+void Simulation::setMassProperties(const std::string& part, const MassProperties& mass) {
+    const int i = m_impl->asmb.findPart(part);
+    if (i < 0) throw UsageError("unknown part '" + part + "'");
+    ModelDesc probe;
+    PartDesc pd = m_impl->asmb.getModel().parts[i];
+    pd.mass = mass;
+    (void)probe;
+    if (mass.mass <= 0) {
+        bool terminal = true;
+        for (const auto& p : m_impl->asmb.getModel().parts) terminal = terminal && p.parent != part;
+        if (terminal) throw UsageError("part '" + part + "' has no children: it cannot become massless");
+    }
+    m_impl->setMass(part, mass);
+}
+
+MassProperties Simulation::getMassProperties(const std::string& part) const {
+    const int i = m_impl->asmb.findPart(part);
+    if (i < 0) throw UsageError("unknown part '" + part + "'");
+    return m_impl->asmb.getModel().parts[i].mass;
+}
+
+double Simulation::calcTotalEnergy() const {
+    const State& s = m_impl->state();
+    m_impl->asmb.system.realize(s, Stage::Dynamics);
+    return m_impl->asmb.system.calcEnergy(s);
+}
+
+Vec3 Simulation::calcAngularMomentum() const {
+    const SpatialVec h = m_impl->asmb.matter.calcSystemCentralMomentum(m_impl->state());
+    return Vec3{h[0][0], h[0][1], h[0][2]};
+}
+
+Vec3 Simulation::calcLinearMomentum() const {
+    const SpatialVec h = m_impl->asmb.matter.calcSystemCentralMomentum(m_impl->state());
+    return Vec3{h[1][0], h[1][1], h[1][2]};
+}
+
+const ModelDesc& Simulation::getModel() const { return m_impl->asmb.getModel(); }
+void Simulation::flush() { m_impl->recorder.flush(); }
+int Simulation::getNumBodies() const { return m_impl->asmb.matter.getNumBodies() - 1; }
+int Simulation::getNumMobilities() const { return m_impl->state().getNU(); }
+
+} // namespace rotorsim
