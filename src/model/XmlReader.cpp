@@ -2,6 +2,7 @@
 // which checks presence, numbers and units, and rejects any attribute or
 // child it was not asked for. The element vocabulary is documented in
 // docs/model-format.md; keep the two in step.
+#include "model/MassMath.h"
 #include "model/RotorSpec.h"
 #include "model/Table.h"
 #include "model/Units.h"
@@ -10,6 +11,8 @@
 
 #include <tinyxml2.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -209,6 +212,7 @@ MassProperties readMass(Elem& e, bool massRequired) {
         return m;
     }
     m.mass = massEl->values(kMass, 1)[0];
+    if (m.mass < 0) massEl->fail("negative mass " + std::to_string(m.mass) + " kg; expected a mass >= 0");
     m.com = e.vec3("com", kLength, Vec3{});
     auto in = e.child("inertia");
     if (in) {
@@ -217,6 +221,15 @@ MassProperties readMass(Elem& e, bool massRequired) {
             in->fail("expected 3 (Ixx Iyy Izz) or 6 (Ixx Iyy Izz Ixy Ixz Iyz) numbers in value");
         m.Ixx = v[0]; m.Iyy = v[1]; m.Izz = v[2];
         if (v.size() == 6) { m.Ixy = v[3]; m.Ixz = v[4]; m.Iyz = v[5]; }
+        double ev[3];
+        principalMoments(m, ev);
+        const double tol = 1e-9 * std::max({std::fabs(ev[0]), std::fabs(ev[2]), 1e-12});
+        if (ev[0] < -tol)
+            in->fail("inertia is not positive semi-definite (principal moment " + std::to_string(ev[0]) + " kg*m^2)");
+        if (ev[0] + ev[1] < ev[2] - tol)
+            in->fail("non-physical inertia: principal moments " + std::to_string(ev[0]) + ", " + std::to_string(ev[1]) + ", " +
+                     std::to_string(ev[2]) + " kg*m^2 violate the triangle inequality (each <= sum of the other two)");
+        if (m.mass == 0 && ev[2] > 0) in->fail("a part with zero mass cannot have inertia");
     }
     return m;
 }
@@ -562,12 +575,36 @@ ModelDesc readDocument(tinyxml2::XMLDocument& doc, const Ctx& ctx) {
     return model;
 }
 
+// The element a syntax error sits in: the last tag opened at or before the
+// error line (tinyxml2 reports only the line).
+std::string elementNear(const std::string& text, int line) {
+    size_t end = 0;
+    for (int l = 1; l <= line && end != std::string::npos; ++l) end = text.find('\n', end + (l > 1));
+    if (end == std::string::npos) end = text.size();
+    for (size_t i = std::min(end, text.size()); i-- > 0;) {
+        if (text[i] != '<' || i + 1 >= text.size()) continue;
+        const char c = text[i + 1];
+        if (!(std::isalpha(static_cast<unsigned char>(c)) || c == '_')) continue;
+        size_t j = i + 1;
+        while (j < text.size() && (std::isalnum(static_cast<unsigned char>(text[j])) || text[j] == '_' || text[j] == '-')) ++j;
+        return text.substr(i + 1, j - i - 1);
+    }
+    return "";
+}
+
 ModelDesc parse(const std::string& text, const Ctx& ctx) {
     tinyxml2::XMLDocument doc;
     if (doc.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS) {
-        std::string msg = doc.ErrorStr() ? doc.ErrorStr() : "XML syntax error";
-        // tinyxml2's message repeats the line; keep the first sentence short
-        throw ModelError(ctx.file, doc.ErrorLineNum(), "", "XML syntax error: " + msg);
+        const int line = doc.ErrorLineNum();
+        std::string what;
+        switch (doc.ErrorID()) {
+        case tinyxml2::XML_ERROR_PARSING_ELEMENT: what = "an element is not closed or is malformed"; break;
+        case tinyxml2::XML_ERROR_PARSING_ATTRIBUTE: what = "an attribute is malformed (expected name=\"value\")"; break;
+        case tinyxml2::XML_ERROR_MISMATCHED_ELEMENT: what = "a closing tag does not match its opening tag"; break;
+        case tinyxml2::XML_ERROR_EMPTY_DOCUMENT: what = "the document is empty"; break;
+        default: what = doc.ErrorName(); break;
+        }
+        throw ModelError(ctx.file, line, elementNear(text, line), std::string("XML syntax error: ") + what);
     }
     return readDocument(doc, ctx);
 }

@@ -1,0 +1,3 @@
+<!-- expect: line=2 element=helicopter text="root element must be <rotorsim>" -->
+<helicopter name="bad">
+</helicopter>
