@@ -1,4 +1,4 @@
-<!-- expect: line=6 element=part text="XML syntax error" -->
+<!-- expect: line=3 element=part text="XML syntax error" -->
 <rotorsim name="bad" version="1">
   <part name="fuselage" parent="ground">
     <joint type="free"/>
