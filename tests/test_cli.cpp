@@ -1,2 +1,86 @@
+// End-to-end: the rotorsim command line.
+#include "TestUtil.h"
+
 #include <gtest/gtest.h>
-TEST(Placeholder, Todo) {}
+
+#include <filesystem>
+#include <fstream>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string cli() { return ROTORSIM_CLI; }
+std::string tmp(const std::string& name) { return (fs::temp_directory_path() / name).string(); }
+
+std::vector<std::string> readLines(const std::string& path) {
+    std::ifstream in(path);
+    std::vector<std::string> out;
+    std::string l;
+    while (std::getline(in, l)) out.push_back(l);
+    return out;
+}
+
+TEST(Cli, HelpListsCommands) {
+    const auto r = rt::runCommand(cli() + " --help");
+    EXPECT_EQ(r.exitCode, 0);
+    EXPECT_NE(r.out.find("run"), std::string::npos);
+    EXPECT_NE(r.out.find("bench"), std::string::npos);
+    EXPECT_EQ(rt::runCommand(cli() + " run --help").exitCode, 0);
+}
+
+TEST(Cli, RunWritesCsvWithUnits) {
+    const std::string out = tmp("rotorsim_cli_run.csv");
+    fs::remove(out);
+    const auto r = rt::runCommand(cli() + " run " + rt::sourcePath("models/uh60a_articulated.xml") +
+                                  " --duration 0.2 --out " + out);
+    ASSERT_EQ(r.exitCode, 0) << r.out;
+    const auto lines = readLines(out);
+    ASSERT_GE(lines.size(), 21u); // header + t = 0, 0.01 ... 0.2
+    EXPECT_EQ(lines[0].rfind("time_s,x_m,y_m,z_m", 0), 0u) << lines[0];
+    EXPECT_NE(lines[0].find("main_b4_lag_deg"), std::string::npos);
+}
+
+TEST(Cli, BenchPrintsJson) {
+    const auto r = rt::runCommand(cli() + " bench " + rt::sourcePath("models/teeter2.xml") + " --duration 0.2 --json");
+    ASSERT_EQ(r.exitCode, 0) << r.out;
+    for (const char* k : {"\"wall_s\"", "\"sim_s\"", "\"rtf\"", "\"us_per_step\"", "\"p99_us_per_step\""})
+        EXPECT_NE(r.out.find(k), std::string::npos) << k << " in " << r.out;
+}
+
+TEST(Cli, DivergenceStopsWithTimeAndVariableAndKeepsCsv) {
+    const std::string out = tmp("rotorsim_cli_div.csv");
+    fs::remove(out);
+    // the elastic rotor at 16x its stable step
+    const auto r = rt::runCommand(cli() + " run " + rt::sourcePath("models/bo105_hingeless.xml") +
+                                  " --dt 0.004 --duration 2 --output-interval 0 --out " + out);
+    EXPECT_EQ(r.exitCode, 3) << r.out;
+    EXPECT_NE(r.out.find("diverged at t = "), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("state variable '"), std::string::npos) << r.out;
+    const auto lines = readLines(out);
+    EXPECT_GE(lines.size(), 3u) << "rows before the blow-up are kept";
+}
+
+TEST(Cli, MassChangeOptionAppliesWhileRunning) {
+    const std::string out = tmp("rotorsim_cli_mass.csv");
+    const std::string model = rt::sourcePath("models/uh60a_articulated.xml");
+    auto r = rt::runCommand(cli() + " run " + model + " --duration 0.3 --out " + out +
+                            " --mass-change 0.1:main_b1_pitch:114.53:3.36,0,0:2.7,789,791.7");
+    EXPECT_EQ(r.exitCode, 0) << r.out;
+    r = rt::runCommand(cli() + " run " + model + " --duration 0.3 --out " + out + " --mass-change 0.1:nope:1");
+    EXPECT_EQ(r.exitCode, 2) << r.out;
+    r = rt::runCommand(cli() + " run " + model + " --duration 0.3 --out " + out + " --mass-change garbage");
+    EXPECT_EQ(r.exitCode, 2) << r.out;
+}
+
+TEST(Cli, MissingFileAndBadOptions) {
+    auto r = rt::runCommand(cli() + " run /nonexistent/model.xml");
+    EXPECT_EQ(r.exitCode, 1) << r.out;
+    EXPECT_NE(r.out.find("/nonexistent/model.xml"), std::string::npos);
+    r = rt::runCommand(cli() + " run " + rt::sourcePath("models/teeter2.xml") + " --integrator euler");
+    EXPECT_EQ(r.exitCode, 2) << r.out;
+    r = rt::runCommand(cli() + " frobnicate");
+    EXPECT_EQ(r.exitCode, 2) << r.out;
+}
+
+} // namespace

@@ -1,2 +1,126 @@
+// Every shipped model assembles and runs from its model file alone; every
+// channel names its unit; a mass change keeps time and state.
+#include "TestUtil.h"
+#include "rotorsim/Error.h"
+#include "rotorsim/Model.h"
+#include "rotorsim/Simulation.h"
+
 #include <gtest/gtest.h>
-TEST(Placeholder, Todo) {}
+
+#include <cstdio>
+#include <regex>
+
+namespace {
+
+class ShippedModel : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(ShippedModel, AssemblesAndRuns) {
+    auto model = rotorsim::loadModel(rt::sourcePath(std::string("models/") + GetParam() + ".xml"));
+    rotorsim::Simulation sim(model);
+    sim.advanceTo(0.5);
+    EXPECT_NEAR(sim.getTime(), 0.5, 1e-9);
+    for (double v : sim.getChannels()) EXPECT_TRUE(std::isfinite(v));
+    static const std::regex unit(R"re(.*_(s|m|m_s|deg|deg_s|rad_s|rpm|revs|N_m)$)re");
+    for (const auto& n : sim.getChannelNames()) EXPECT_TRUE(std::regex_match(n, unit)) << n << " names no unit";
+    // free fall under gravity with nothing else acting on the aircraft as a whole
+    if (model.settings.gravity > 0 && model.parts[0].joint.type == rotorsim::JointType::Free) {
+        const double g = model.settings.gravity;
+        // the mass centre accelerates at g; the root origin nearly so
+        EXPECT_NEAR(sim.getChannel("vd_m_s"), g * 0.5, 0.05 * g * 0.5) << GetParam();
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Models, ShippedModel,
+                         ::testing::Values("uh60a_articulated", "bo105_hingeless", "teeter2", "fuselage_only"));
+
+TEST(ShippedModels, ChannelsNameEveryBladeHinge) {
+    auto m = rotorsim::loadModel(rt::sourcePath("models/uh60a_articulated.xml"));
+    rotorsim::Simulation sim(m);
+    for (int k = 1; k <= 4; ++k)
+        for (const char* h : {"pitch", "flap", "lag"})
+            EXPECT_NO_THROW(sim.getChannel("main_b" + std::to_string(k) + "_" + h + "_deg"));
+    for (const char* c : {"main_azimuth_deg", "main_revs", "main_omega_rad_s", "main_rpm", "phi_deg", "p_deg_s", "x_m"})
+        EXPECT_NO_THROW(sim.getChannel(c)) << c;
+    EXPECT_THROW(sim.getChannel("nonsense"), rotorsim::UsageError);
+    auto b = rotorsim::loadModel(rt::sourcePath("models/bo105_hingeless.xml"));
+    rotorsim::Simulation sb(b);
+    EXPECT_NO_THROW(sb.getChannel("main_b4_s10_flap_deg"));
+    EXPECT_NO_THROW(sb.getChannel("main_b4_s10_lag_deg"));
+}
+
+TEST(ShippedModels, HubReportsAzimuthAndRevolutions) {
+    auto m = rotorsim::loadModel(rt::sourcePath("models/uh60a_articulated.xml"));
+    for (auto& r : m.rotors) r.drive.mode = rotorsim::DriveMode::PrescribedSpeed;
+    rotorsim::Simulation sim(m);
+    sim.advanceTo(1.0);
+    const double turns = 27.0 * 1.0 / (2 * rt::kPi);
+    EXPECT_EQ(sim.getChannel("main_revs"), std::floor(turns));
+    EXPECT_NEAR(sim.getChannel("main_azimuth_deg"), (turns - std::floor(turns)) * 360, 1e-6);
+}
+
+TEST(MassChange, KeepsTimeAndState) {
+    auto m = rotorsim::loadModel(rt::sourcePath("models/uh60a_articulated.xml"));
+    rotorsim::Simulation sim(m);
+    sim.advanceTo(0.3);
+    const auto before = sim.getChannels();
+    auto mp = sim.getMassProperties("main_b2_pitch");
+    mp.mass += 5; // ice
+    sim.setMassProperties("main_b2_pitch", mp);
+    const auto after = sim.getChannels();
+    ASSERT_EQ(before.size(), after.size());
+    for (size_t i = 0; i < before.size(); ++i)
+        EXPECT_DOUBLE_EQ(before[i], after[i]) << sim.getChannelNames()[i];
+    sim.advanceTo(0.6);
+    EXPECT_NEAR(sim.getTime(), 0.6, 1e-9);
+    EXPECT_THROW(sim.setMassProperties("nope", mp), rotorsim::UsageError);
+    rotorsim::MassProperties zero;
+    EXPECT_THROW(sim.setMassProperties("main_b2_pitch", zero), rotorsim::UsageError); // terminal body
+}
+
+TEST(MassChange, ScheduledFromModelFileChangesDynamics) {
+    // the same change applied at 0.2 s through the model's <mass_change> list
+    auto m = rotorsim::loadModel(rt::sourcePath("models/uh60a_articulated.xml"));
+    m.settings.gravity = 0;
+    for (auto& r : m.rotors) { r.drive.mode = rotorsim::DriveMode::PrescribedSpeed; r.controls = {}; }
+    rotorsim::MassChange c;
+    c.time = 0.2;
+    c.part = "main_b1_pitch";
+    c.mass = m.findPart("main_b1_pitch")->mass;
+    c.mass.mass -= 2;
+    m.massChanges.push_back(c);
+    rotorsim::Simulation sim(m);
+    sim.advanceTo(0.19);
+    EXPECT_LT(std::fabs(sim.getChannel("ve_m_s")), 1e-12); // balanced: round-off only
+    sim.advanceTo(1.0);
+    EXPECT_GT(std::fabs(sim.getChannel("ve_m_s")) + std::fabs(sim.getChannel("vn_m_s")), 1e-4);
+    EXPECT_NEAR(sim.getMassProperties("main_b1_pitch").mass, c.mass.mass, 1e-12);
+}
+
+TEST(Integrators, AllKindsRunAndConverge) {
+    // the same free response of the teetering rotor with each integrator
+    auto m = rotorsim::loadModel(rt::sourcePath("models/teeter2.xml"));
+    m.settings.gravity = 0;
+    auto teeterAt = [&](int kind, double dt) {
+        rotorsim::SimulationOptions o;
+        o.integrator = kind;
+        o.dt = dt;
+        rotorsim::Simulation sim(m, o);
+        sim.advanceTo(0.5);
+        return sim.getChannel("teeter_deg");
+    };
+    const double ref = teeterAt(0, 1e-4); // RK4, converged to < 1e-8 deg (checked at 2e-5)
+    const double rk4 = teeterAt(0, 5e-4), rk3 = teeterAt(1, 5e-4), rkm = teeterAt(3, 5e-4);
+    constexpr double kHighOrderDeg = 1e-4; // 3rd/4th-order methods at 0.5 ms on a 1/rev response
+    EXPECT_NEAR(rk4, ref, kHighOrderDeg);
+    EXPECT_NEAR(rk3, ref, kHighOrderDeg);
+    EXPECT_NEAR(rkm, ref, kHighOrderDeg);
+    // SemiExplicitEuler2 is first order (Simbody's step-doubling symplectic Euler):
+    // its error must fall about in proportion to the step
+    const double e1 = std::fabs(teeterAt(2, 5e-4) - ref), e2 = std::fabs(teeterAt(2, 1e-4) - ref);
+    std::printf("[ measured ] teeter at 0.5 s: rk4 %.9f rk3 %.9f rkmerson %.9f; see2 error %.4f deg at 0.5 ms, %.4f at 0.1 ms\n",
+                rk4, rk3, rkm, e1, e2);
+    EXPECT_GT(e1 / e2, 3.0);
+    EXPECT_LT(e1 / e2, 8.0);
+}
+
+} // namespace

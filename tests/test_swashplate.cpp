@@ -66,7 +66,8 @@ TEST(SwashplateDirection, ClockwiseRotorAzimuthIncreases) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Models, Swashplate,
-                         ::testing::Values("models/uh60a_articulated.xml", "models/bo105_hingeless.xml"));
+                         ::testing::Values("models/uh60a_articulated.xml", "models/bo105_hingeless.xml"),
+                         [](const auto& info) { return std::string(info.param).find("uh60") != std::string::npos ? "uh60a" : "bo105"; });
 
 TEST(SwashplateTeeter, ExplicitTreeBladesFollow) {
     auto model = rotorsim::loadModel(rt::sourcePath("models/teeter2.xml"));

@@ -62,6 +62,7 @@ public:
         m_integ->setReturnEveryInternalStep(false);
         m_h = 0;
         m_initState = s;
+        m_sys.realize(m_initState, Stage::Velocity);
         m_initialized = false;
     }
     const State& getState() const override { return m_initialized ? m_integ->getState() : m_initState; }
@@ -79,6 +80,7 @@ public:
         }
         const double target = m_integ->getTime() + h;
         m_integ->stepTo(target);
+        m_sys.realize(m_integ->getState(), Stage::Velocity);
     }
 
 private:

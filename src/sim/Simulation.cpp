@@ -107,7 +107,7 @@ struct Simulation::Impl {
         }
         for (size_t i = 0; i < model.parts.size(); ++i) {
             const auto& p = model.parts[i];
-            if (!asmb.parts[i].isPin || p.role == HingeRole::Shaft) continue;
+            if (!asmb.parts[i].isPin || p.role == HingeRole::Shaft || p.kind == PartKind::Hub) continue;
             const bool seg = p.role == HingeRole::SegmentFlap || p.role == HingeRole::SegmentLag ||
                              p.role == HingeRole::SegmentTorsion;
             const std::string name = seg && p.blade >= 0 && p.segment >= 0 ? segmentChannel(p) : p.name + "_deg";
