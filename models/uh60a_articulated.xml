@@ -20,7 +20,7 @@
     <mass value="7258" unit="kg"/>
     <inertia value="7406 53513 50012 0 -2134 0" unit="kg*m^2"/>
     <initial>
-      <position value="0 0 -100" unit="m"/>
+      <position value="0 0 -200" unit="m"/>
     </initial>
   </part>
 

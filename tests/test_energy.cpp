@@ -17,7 +17,10 @@ double norm(const rotorsim::Vec3& v) { return std::sqrt(v.x * v.x + v.y * v.y + 
 
 void checkConservation(rotorsim::ModelDesc model, double duration, double dt, const char* label) {
     model.settings.gravity = 0;
-    for (auto& r : model.rotors) r.drive.mode = rotorsim::DriveMode::Free;
+    for (auto& r : model.rotors) {
+        r.drive.mode = rotorsim::DriveMode::Free;
+        r.pitchLinkDamping = 0; // the pitch-link spring stays: it is conservative
+    }
     for (auto& p : model.parts) {
         p.joint.spring.damping = 0;
         p.joint.spring.stopDamping = 0;
@@ -48,6 +51,12 @@ void checkConservation(rotorsim::ModelDesc model, double duration, double dt, co
 
 TEST(Conservation, ArticulatedRotorWithFreeFuselage) {
     checkConservation(rotorsim::loadModel(rt::sourcePath("models/uh60a_articulated.xml")), 10.0, 1e-3, "uh60a articulated");
+}
+
+TEST(Conservation, ArticulatedRotorWithSwashplateConstraint) {
+    auto m = rotorsim::loadModel(rt::sourcePath("models/uh60a_articulated.xml"));
+    for (auto& r : m.rotors) r.feathering = rotorsim::FeatheringMode::Constraint;
+    checkConservation(m, 10.0, 1e-3, "uh60a articulated, exact swashplate constraint");
 }
 
 TEST(Conservation, TeeteringRotorExplicitTree) {

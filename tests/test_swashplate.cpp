@@ -8,25 +8,40 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <sstream>
+
 namespace {
 
-constexpr double kPitchTolDeg = 1e-6; // projection tolerance 1e-10 rad, with margin
+constexpr double kPitchTolDeg = 1e-6; // constraint mode: projection tolerance 1e-10 rad, with margin
 
-void checkPitch(const rotorsim::Simulation& sim, const rotorsim::SwashplateControls& c, int blades, int direction) {
+// Pitch-link mode: the link deflects under the centrifugal (propeller) pitching
+// moment and the 1/rev inertial load. With the automatic stiffness the pitch
+// mode sits at 10/rev, so the quasi-static deflection is about
+// (1/10)^2 = 1 % of the pitch; allow twice that.
+constexpr double kLinkRelTol = 0.02;
+
+double linkTolDeg(const rotorsim::SwashplateControls& c) {
+    return kLinkRelTol * (std::fabs(c.theta0) + std::fabs(c.theta1s) + std::fabs(c.theta1c)) * 180 / rt::kPi;
+}
+
+void checkPitch(const rotorsim::Simulation& sim, const rotorsim::SwashplateControls& c, int blades, int direction,
+                double tolDeg = kPitchTolDeg) {
     const double psiHub = sim.getChannel("main_azimuth_deg") * rt::kPi / 180;
     for (int k = 0; k < blades; ++k) {
         // blade k leads blade 0 by 2 pi k / N in the direction of rotation
         const double psi = psiHub + 2 * rt::kPi * k / blades;
         const double expected = (c.theta0 + c.theta1s * std::sin(psi) + c.theta1c * std::cos(psi)) * 180 / rt::kPi;
-        EXPECT_NEAR(sim.getChannel("main_b" + std::to_string(k + 1) + "_pitch_deg"), expected, kPitchTolDeg)
+        EXPECT_NEAR(sim.getChannel("main_b" + std::to_string(k + 1) + "_pitch_deg"), expected, tolDeg)
             << "blade " << k + 1 << " direction " << direction << " t " << sim.getTime();
     }
 }
 
 class Swashplate : public ::testing::TestWithParam<const char*> {};
 
-TEST_P(Swashplate, PitchFollowsAzimuthAndControls) {
+TEST_P(Swashplate, ConstraintPitchFollowsAzimuthAndControlsExactly) {
     auto model = rotorsim::loadModel(rt::sourcePath(GetParam()));
+    for (auto& r : model.rotors) r.feathering = rotorsim::FeatheringMode::Constraint;
     rotorsim::Simulation sim(model);
     auto c = model.rotors[0].controls;
     const int n = model.rotors[0].bladeCount, dir = model.rotors[0].direction;
@@ -58,11 +73,34 @@ TEST(SwashplateDirection, ClockwiseRotorAzimuthIncreases) {
         <blade><mass value="30"/><first_moment value="70"/><inertia value="230"/><torsion_inertia value="0.5"/></blade>
       </rotor></rotorsim>)";
     auto cw = rotorsim::loadModelFromString(xml, "cw.xml");
+    cw.rotors[0].feathering = rotorsim::FeatheringMode::Constraint;
     rotorsim::Simulation sim(cw);
     sim.advanceTo(0.1);
     EXPECT_NEAR(sim.getChannel("main_omega_rad_s"), 40.0, 1e-9);
     EXPECT_NEAR(sim.getChannel("main_azimuth_deg"), 40.0 * 0.1 * 180 / rt::kPi, 1e-6);
     checkPitch(sim, cw.rotors[0].controls, 3, -1);
+}
+
+TEST_P(Swashplate, PitchLinkFollowsWithinItsStaticDeflection) {
+    auto model = rotorsim::loadModel(rt::sourcePath(GetParam()));
+    ASSERT_EQ(model.rotors[0].feathering, rotorsim::FeatheringMode::PitchLink); // the default
+    rotorsim::Simulation sim(model);
+    auto c = model.rotors[0].controls;
+    const int n = model.rotors[0].bladeCount, dir = model.rotors[0].direction;
+    sim.advanceTo(0.1); // the link settles onto its deflected equilibrium (damping ratio 0.3)
+    for (int i = 0; i < 5; ++i) {
+        sim.advanceTo(sim.getTime() + 0.037);
+        checkPitch(sim, c, n, dir, linkTolDeg(c));
+    }
+    c = {0.2, -0.05, 0.03};
+    sim.setControl("main.theta0", c.theta0);
+    sim.setControl("main.theta1s", c.theta1s);
+    sim.setControl("main.theta1c", c.theta1c);
+    sim.advanceTo(sim.getTime() + 0.1);
+    for (int i = 0; i < 5; ++i) {
+        sim.advanceTo(sim.getTime() + 0.041);
+        checkPitch(sim, c, n, dir, linkTolDeg(c));
+    }
 }
 
 INSTANTIATE_TEST_SUITE_P(Models, Swashplate,
@@ -71,6 +109,7 @@ INSTANTIATE_TEST_SUITE_P(Models, Swashplate,
 
 TEST(SwashplateTeeter, ExplicitTreeBladesFollow) {
     auto model = rotorsim::loadModel(rt::sourcePath("models/teeter2.xml"));
+    model.rotors[0].feathering = rotorsim::FeatheringMode::Constraint;
     rotorsim::Simulation sim(model);
     const auto c = model.rotors[0].controls;
     for (int i = 0; i < 4; ++i) {
@@ -81,6 +120,48 @@ TEST(SwashplateTeeter, ExplicitTreeBladesFollow) {
             EXPECT_NEAR(sim.getChannel(std::string("b") + char('1' + k) + "_pitch_deg"),
                         (c.theta0 + c.theta1s * std::sin(p) + c.theta1c * std::cos(p)) * 180 / rt::kPi, kPitchTolDeg);
         }
+    }
+}
+
+} // namespace
+
+namespace {
+
+// Pitch link under the centrifugal "propeller" pitching moment of a thin blade,
+// M = -Omega^2 (I_lag - I_flap) sin(theta) cos(theta) ~ -Omega^2 I_theta theta
+// (I_lag - I_flap = I_theta for a thin blade; e.g. Johnson, Helicopter Theory, 9.4):
+// equilibrium K (theta - theta_c) = -Omega^2 I_theta theta, so
+//   theta / theta_c = K / (K + Omega^2 I_theta).
+TEST(PitchLink, StaticDeflectionMatchesPropellerMoment) {
+    for (double K : {0.0, 5e4}) { // 0 = automatic (pitch mode at 10/rev)
+        std::ostringstream x;
+        x << R"(<rotorsim name="pl" version="1"><simulation><gravity value="0"/></simulation>
+          <part name="s" parent="ground"><joint type="ground"/></part>
+          <rotor name="main" parent="s" blades="2" direction="ccw"><location value="0 0 0"/>
+            <radius value="8.18"/><speed value="27"/><drive mode="prescribed"/>
+            <controls><theta0 value="0.2"/></controls>
+            <swashplate mode="pitch_link">)" << (K > 0 ? "<stiffness value=\"5e4\"/>" : "") << R"(</swashplate>
+            <hub><mass value="10"/><polar_inertia value="1"/></hub>
+            <hinge type="feather"><offset value="0.38"/></hinge>
+            <blade><mass value="116.53"/><first_moment value="385.66"/><inertia value="2050.81"/>
+              <torsion_inertia value="2.7"/></blade></rotor></rotorsim>)";
+        auto m = rotorsim::loadModelFromString(x.str(), "pitchlink.xml");
+        rotorsim::Simulation sim(m);
+        sim.advanceTo(1.5); // decays with damping ratio 0.3
+        const double It = 2.7, W = 27;
+        const double Keff = K > 0 ? K : It * (10 * W) * (10 * W);
+        const double sinc = 0.2; // small-angle form: check the exact sin cos form below
+        // exact equilibrium: Keff (th - 0.2) + W^2 It sin(th) cos(th) = 0, solved by Newton
+        double th = sinc;
+        for (int i = 0; i < 50; ++i) {
+            const double f = Keff * (th - 0.2) + W * W * It * std::sin(th) * std::cos(th);
+            const double df = Keff + W * W * It * std::cos(2 * th);
+            th -= f / df;
+        }
+        const double got = sim.getChannel("main_b1_pitch_deg") * rt::kPi / 180;
+        std::printf("[ measured ] pitch link K=%.4g: pitch %.6f rad, closed form %.6f (command 0.2)\n", Keff, got, th);
+        EXPECT_NEAR(got, th, 1e-5);
+        EXPECT_GT(std::fabs(got - 0.2), 1e-4); // the link does deflect
     }
 }
 

@@ -127,6 +127,9 @@ void expandRotor(const RotorSpec& r, ModelDesc& model) {
     rd.direction = s;
     rd.drive = r.drive;
     rd.controls = r.controls;
+    rd.feathering = r.feathering;
+    rd.pitchLinkStiffness = r.pitchLinkStiffness;
+    rd.pitchLinkDamping = r.pitchLinkDamping;
     rd.sourceFile = r.file;
     rd.sourceLine = r.line;
     rd.featheringParts.assign(r.blades, "");

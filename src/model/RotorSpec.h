@@ -53,6 +53,8 @@ struct RotorSpec {
     double initialAzimuth = 0;
     RotorDrive drive;
     SwashplateControls controls;
+    FeatheringMode feathering = FeatheringMode::PitchLink;
+    double pitchLinkStiffness = 0, pitchLinkDamping = -1;
     double hubMass = 0, hubPolarInertia = 0, hubTransverseInertia = 0;
     std::vector<HingeSpec> hinges;   ///< in order from the hub outwards
     BladeSpec blade;

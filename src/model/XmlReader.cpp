@@ -333,6 +333,17 @@ void readControls(Elem& c, SwashplateControls& ctl) {
     c.finish();
 }
 
+void readSwashplate(Elem& e, FeatheringMode& mode, double& k, double& c) {
+    mode = e.choice("mode", {"pitch_link", "constraint"}, std::string("pitch_link")) == "constraint"
+               ? FeatheringMode::Constraint : FeatheringMode::PitchLink;
+    k = e.quantity("stiffness", kRotStiffness, 0.0);
+    c = e.quantity("damping", kRotDamping, -1.0);
+    if (mode == FeatheringMode::Constraint && (k > 0 || c >= 0))
+        e.fail("stiffness and damping belong to mode=\"pitch_link\", not to a constraint");
+    if (k < 0) e.fail("pitch-link stiffness must be positive");
+    e.finish();
+}
+
 HingeRole roleFromString(Elem& e, const std::string& s) {
     static const std::map<std::string, HingeRole> m = {
         {"none", HingeRole::None}, {"flap", HingeRole::Flap}, {"lag", HingeRole::Lag},
@@ -381,6 +392,7 @@ void readPart(Elem& e, const std::string& implicitParent, ModelDesc& model) {
         r.speed = e.quantity("speed", kAngularRate, std::nullopt, "rated rotor speed");
         if (auto d = e.child("drive")) readDrive(*d, r.drive);
         if (auto c = e.child("controls")) readControls(*c, r.controls);
+        if (auto sw = e.child("swashplate")) readSwashplate(*sw, r.feathering, r.pitchLinkStiffness, r.pitchLinkDamping);
         model.rotors.push_back(r);
     }
     if (p.joint.type == JointType::Free) {
@@ -515,6 +527,7 @@ void readRotor(Elem& e, ModelDesc& model) {
     if (r.speed < 0) e.fail("speed must not be negative");
     if (auto d = e.child("drive")) readDrive(*d, r.drive);
     if (auto c = e.child("controls")) readControls(*c, r.controls);
+    if (auto sw = e.child("swashplate")) readSwashplate(*sw, r.feathering, r.pitchLinkStiffness, r.pitchLinkDamping);
     auto hub = e.requireChild("hub", "hub mass and inertia");
     r.hubMass = hub.quantity("mass", kMass, std::nullopt);
     r.hubPolarInertia = hub.quantity("polar_inertia", kInertia, std::nullopt, "about the shaft");

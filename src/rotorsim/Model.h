@@ -119,6 +119,12 @@ struct SwashplateControls {
     double theta0 = 0, theta1s = 0, theta1c = 0;
 };
 
+/// How the blade pitch follows the swashplate.
+enum class FeatheringMode {
+    PitchLink,  ///< stiff spring-damper pitch link; reaction on the hub azimuth (default, fast)
+    Constraint  ///< exact holonomic coupling of pitch to hub azimuth (slower: constraint solve)
+};
+
 struct RotorDesc {
     std::string name;
     std::string hubPart;
@@ -128,6 +134,11 @@ struct RotorDesc {
     int direction = 1;      ///< +1 counter-clockwise seen from above, -1 clockwise
     RotorDrive drive;
     SwashplateControls controls;
+    FeatheringMode feathering = FeatheringMode::PitchLink;
+    /// Pitch-link stiffness [N m/rad] and damping [N m s/rad]; <= 0 / < 0 means
+    /// automatic: stiffness puts the pitch mode at 10/rev of the rated speed
+    /// (on the inertia outboard of the feathering hinge), damping ratio 0.3.
+    double pitchLinkStiffness = 0, pitchLinkDamping = -1;
     std::vector<std::string> featheringParts; ///< one per blade, "" where none
     std::string sourceFile;
     int sourceLine = 0;

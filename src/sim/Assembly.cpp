@@ -126,6 +126,17 @@ Assembly::Assembly(const ModelDesc& model) : m_model(model), matter(system), for
             rt.azimuthOffset[k] = rd.direction * std::atan2(xdir[1], xdir[0]);
             if (!parts[fi].isPin) continue; // feathering switched off
             rt.feathering[k] = parts[fi].mobod;
+            if (rd.feathering == FeatheringMode::PitchLink) {
+                const double I = calcInertiaOutboard(fi);
+                const double wp = rd.speed > 0 ? 10 * rd.speed : 100.0; // pitch mode at 10/rev
+                const double K = rd.pitchLinkStiffness > 0 ? rd.pitchLinkStiffness : I * wp * wp;
+                const double C = rd.pitchLinkDamping >= 0 ? rd.pitchLinkDamping : 2 * 0.3 * std::sqrt(K * I);
+                rt.linkStiffness.resize(rd.bladeCount, 0.0);
+                rt.linkDamping.resize(rd.bladeCount, 0.0);
+                rt.linkStiffness[k] = K;
+                rt.linkDamping[k] = C;
+                continue;
+            }
             Array_<MobilizedBodyIndex> bodies{rt.hub, parts[fi].mobod};
             Array_<MobilizerQIndex> qs{MobilizerQIndex(0), MobilizerQIndex(0)};
             Constraint::CoordinateCoupler(matter, new SwashplateCoupling(&rt, rt.azimuthOffset[k]), bodies, qs);
@@ -141,7 +152,31 @@ Assembly::Assembly(const ModelDesc& model) : m_model(model), matter(system), for
         Force::Gravity(forces, matter, UnitVec3(0, 0, 1), m_model.settings.gravity);
     addHingeForces(*this);
     addDriveForces(*this);
+    addPitchLinkForces(*this);
     system.realizeTopology();
+}
+
+// Inertia of part i and everything outboard of it about part i's pin axis
+// (through its joint origin), all hinges at zero.
+double Assembly::calcInertiaOutboard(int i) const {
+    const auto& ps = m_model.parts;
+    const SimTK::Vec3 axis = toVec(ps[i].joint.axis);
+    double I = 0;
+    for (size_t j = 0; j < ps.size(); ++j) {
+        // is j in i's subtree? compose X_IJ on the way up
+        Transform X_IJ;
+        int k = static_cast<int>(j);
+        while (k >= 0 && k != i) {
+            X_IJ = Transform(xyz(ps[k].joint.orientation), toVec(ps[k].joint.location)) * X_IJ;
+            k = ps[k].parent == "ground" ? -1 : findPart(ps[k].parent);
+        }
+        if (k != i) continue;
+        const SimTK::MassProperties mp = toSimbody(ps[j].mass);
+        if (mp.getMass() <= 0) continue;
+        const SimTK::MassProperties inI = mp.calcTransformedMassProps(~X_IJ);
+        I += ~axis * (inI.getUnitInertia() * inI.getMass()).toMat33() * axis;
+    }
+    return I;
 }
 
 int Assembly::findPart(const std::string& name) const {
@@ -167,11 +202,11 @@ State Assembly::makeInitialState() const {
         const double rate = hub.getOneU(s, 0);
         for (size_t k = 0; k < rt.feathering.size(); ++k) {
             if (!rt.feathering[k].isValid()) continue;
-            const double psi = psiHub + rt.azimuthOffset[k];
-            const auto& c = rt.controls;
+            double th, dth;
+            calcSwashplatePitch(rt.controls, psiHub + rt.azimuthOffset[k], th, dth);
             const auto& f = matter.getMobilizedBody(rt.feathering[k]);
-            f.setOneQ(s, 0, c.theta0 + c.theta1s * std::sin(psi) + c.theta1c * std::cos(psi));
-            f.setOneU(s, 0, rate * (c.theta1s * std::cos(psi) - c.theta1c * std::sin(psi)));
+            f.setOneQ(s, 0, th);
+            f.setOneU(s, 0, rate * dth);
         }
     }
     for (size_t i = 0; i < m_model.parts.size(); ++i) {

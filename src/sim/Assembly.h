@@ -19,6 +19,7 @@ struct RotorRuntime {
     std::vector<SimTK::MobilizedBodyIndex> feathering; ///< per blade, invalid if none
     std::vector<double> azimuthOffset;                   ///< blade azimuth at hub q = 0 [rad]
     SwashplateControls controls;
+    std::vector<double> linkStiffness, linkDamping;     ///< per blade, pitch-link mode
     double driveTorque = 0; ///< base torque [N m]
     double speedRef = 0;    ///< governor reference [rad/s]
     mutable double lastDriveTorque = 0;
@@ -48,6 +49,7 @@ public:
 
     const ModelDesc& getModel() const { return m_model; }
     int findPart(const std::string& name) const; ///< index into parts, -1 if none
+    double calcInertiaOutboard(int part) const;  ///< about the part's pin axis [kg m^2]
     bool hasConstraints() const { return m_numConstraints > 0; }
 
     // Data first: the System's adapters point into it.
@@ -71,5 +73,13 @@ SimTK::MassProperties toSimbody(const MassProperties& m);
 /// stops; one for all rotor drive torques.
 void addHingeForces(Assembly& a);
 void addDriveForces(Assembly& a);
+void addPitchLinkForces(Assembly& a);
+
+/// Commanded pitch and its derivative with respect to azimuth.
+inline void calcSwashplatePitch(const SwashplateControls& c, double psi, double& theta, double& dtheta) {
+    const double s = std::sin(psi), co = std::cos(psi);
+    theta = c.theta0 + c.theta1s * s + c.theta1c * co;
+    dtheta = c.theta1s * co - c.theta1c * s;
+}
 
 } // namespace rotorsim

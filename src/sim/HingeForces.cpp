@@ -88,7 +88,60 @@ private:
     const Assembly* m_a;
 };
 
+/// Pitch links: a spring-damper between the commanded pitch theta_c(psi) and
+/// the blade pitch theta, e = theta - theta_c(psi). Generalized forces from
+/// V = K e^2 / 2 and the dissipation C edot^2 / 2:
+///   on theta: -(K e + C edot);  on the hub azimuth psi: +(K e + C edot) dtheta_c/dpsi,
+/// so the swashplate does no work of its own: the system stays conservative.
+class PitchLinkImpl : public Force::Custom::Implementation {
+public:
+    explicit PitchLinkImpl(const Assembly* a) : m_a(a) {}
+    void calcForce(const State& s, Vector_<SpatialVec>&, Vector_<SimTK::Vec3>&, Vector& mobilityForces) const override {
+        for (const auto& r : m_a->rotors) {
+            if (r.linkStiffness.empty()) continue;
+            const auto& hub = m_a->matter.getMobilizedBody(r.hub);
+            const double psiHub = hub.getOneQ(s, 0), rate = hub.getOneU(s, 0);
+            double hubTorque = 0;
+            for (size_t k = 0; k < r.feathering.size(); ++k) {
+                if (!r.feathering[k].isValid() || r.linkStiffness[k] <= 0) continue;
+                const auto& f = m_a->matter.getMobilizedBody(r.feathering[k]);
+                double th, dth;
+                calcSwashplatePitch(r.controls, psiHub + r.azimuthOffset[k], th, dth);
+                const double e = f.getOneQ(s, 0) - th, edot = f.getOneU(s, 0) - dth * rate;
+                const double load = r.linkStiffness[k] * e + r.linkDamping[k] * edot;
+                f.applyOneMobilityForce(s, 0, -load, mobilityForces);
+                hubTorque += load * dth;
+            }
+            if (hubTorque != 0) hub.applyOneMobilityForce(s, 0, hubTorque, mobilityForces);
+        }
+    }
+    Real calcPotentialEnergy(const State& s) const override {
+        double pe = 0;
+        for (const auto& r : m_a->rotors) {
+            if (r.linkStiffness.empty()) continue;
+            const double psiHub = m_a->matter.getMobilizedBody(r.hub).getOneQ(s, 0);
+            for (size_t k = 0; k < r.feathering.size(); ++k) {
+                if (!r.feathering[k].isValid() || r.linkStiffness[k] <= 0) continue;
+                double th, dth;
+                calcSwashplatePitch(r.controls, psiHub + r.azimuthOffset[k], th, dth);
+                const double e = m_a->matter.getMobilizedBody(r.feathering[k]).getOneQ(s, 0) - th;
+                pe += 0.5 * r.linkStiffness[k] * e * e;
+            }
+        }
+        return pe;
+    }
+
+private:
+    const Assembly* m_a;
+};
+
 } // namespace
+
+void addPitchLinkForces(Assembly& a) {
+    bool any = false;
+    for (const auto& r : a.rotors) any = any || !r.linkStiffness.empty();
+    if (any) Force::Custom(a.forces, new PitchLinkImpl(&a));
+}
 
 void addHingeForces(Assembly& a) {
     if (!a.pins.empty()) Force::Custom(a.forces, new HingeForceImpl(&a));

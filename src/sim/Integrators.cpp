@@ -33,7 +33,7 @@ public:
         m_state.updY() = m_tmp;
         m_sys.prescribe(m_state);
         if (m_constraints) m_sys.project(m_state, kProjectionTolerance);
-        m_sys.realize(m_state, Stage::Velocity);
+        // realized to Velocity lazily, when a channel is read
     }
 
 private:
@@ -80,7 +80,6 @@ public:
         }
         const double target = m_integ->getTime() + h;
         m_integ->stepTo(target);
-        m_sys.realize(m_integ->getState(), Stage::Velocity);
     }
 
 private:

@@ -41,6 +41,12 @@ struct Simulation::Impl {
     std::vector<MassChange> pending;
 
     const State& state() const { return stepper->getState(); }
+    /// The current state realized through Velocity, as channels need it.
+    const State& kinematics() const {
+        const State& s = stepper->getState();
+        asmb.system.realize(s, Stage::Velocity);
+        return s;
+    }
 
     void addChannel(const std::string& name, std::function<double(const State&)> fn) {
         channelIndex[name] = channelNames.size();
@@ -117,7 +123,7 @@ struct Simulation::Impl {
     }
 
     std::vector<double> values() const {
-        const State& s = state();
+        const State& s = kinematics();
         std::vector<double> v(channelFns.size());
         for (size_t i = 0; i < v.size(); ++i) v[i] = channelFns[i](s);
         return v;
@@ -249,7 +255,7 @@ const std::vector<std::string>& Simulation::getChannelNames() const { return m_i
 double Simulation::getChannel(const std::string& name) const {
     auto it = m_impl->channelIndex.find(name);
     if (it == m_impl->channelIndex.end()) throw UsageError("unknown channel '" + name + "'");
-    return m_impl->channelFns[it->second](m_impl->state());
+    return m_impl->channelFns[it->second](m_impl->kinematics());
 }
 
 std::vector<double> Simulation::getChannels() const { return m_impl->values(); }
@@ -325,12 +331,12 @@ double Simulation::calcTotalEnergy() const {
 }
 
 Vec3 Simulation::calcAngularMomentum() const {
-    const SpatialVec h = m_impl->asmb.matter.calcSystemCentralMomentum(m_impl->state());
+    const SpatialVec h = m_impl->asmb.matter.calcSystemCentralMomentum(m_impl->kinematics());
     return Vec3{h[0][0], h[0][1], h[0][2]};
 }
 
 Vec3 Simulation::calcLinearMomentum() const {
-    const SpatialVec h = m_impl->asmb.matter.calcSystemCentralMomentum(m_impl->state());
+    const SpatialVec h = m_impl->asmb.matter.calcSystemCentralMomentum(m_impl->kinematics());
     return Vec3{h[1][0], h[1][1], h[1][2]};
 }
 
