@@ -11,7 +11,6 @@ endif()
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 option(ROTORSIM_BUILD_TESTS "Build the test suite" ON)
-option(ROTORSIM_BUILD_BENCH "Build the benchmarks" ON)
 
 find_package(Simbody 3.7 REQUIRED CONFIG)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -66,9 +65,6 @@ target_link_libraries(rotorsim_cli PRIVATE rotorsim CLI11::CLI11 nlohmann_json::
 if(ROTORSIM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
-endif()
-if(ROTORSIM_BUILD_BENCH)
-  add_subdirectory(bench)
 endif()
 
 # --- install: find_package(rotorsim) gives rotorsim::rotorsim ----------------

@@ -105,6 +105,29 @@ TEST(ModelReader, CompactRotorEqualsExplicitTree) {
     EXPECT_GT(std::fabs(sa.getChannel("main_b1_flap_deg") - 3.0), 0.01);
 }
 
+// Coincident hinges built as one Gimbal/Universal mobilizer or as a chain of
+// pins through massless bodies: the same dynamics (Simbody documents the two
+// as equivalent), checked on the articulated and the elastic rotor.
+TEST(Assembly, MergedCoincidentHingesEqualPinChain) {
+    for (const char* file : {"models/uh60a_articulated.xml", "models/bo105_hingeless.xml"}) {
+        auto m = rotorsim::loadModel(rt::sourcePath(file));
+        for (auto& p : m.parts)
+            if (p.joint.type == rotorsim::JointType::Pin && p.role != rotorsim::HingeRole::Shaft) p.joint.initialAngle = 0.01;
+        rotorsim::SimulationOptions merged, pins;
+        pins.mergeCoincidentHinges = false;
+        rotorsim::Simulation a(m, merged), b(m, pins);
+        EXPECT_LT(a.getNumBodies(), b.getNumBodies());
+        a.advanceTo(0.2);
+        b.advanceTo(0.2);
+        const auto va = a.getChannels(), vb = b.getChannels();
+        double worst = 0;
+        for (size_t i = 0; i < va.size(); ++i) worst = std::max(worst, std::fabs(va[i] - vb[i]));
+        std::printf("[ measured ] %s: %d vs %d bodies, largest channel difference %.3e\n", file, a.getNumBodies(),
+                    b.getNumBodies(), worst);
+        EXPECT_LT(worst, 1e-8);
+    }
+}
+
 TEST(ModelReader, TableInterpolatesOnBreakpoints) {
     rotorsim::Table1 t{{0, 0.5, 2}, {0, 10, 13}};
     EXPECT_DOUBLE_EQ(t.eval(0.5), 10);

@@ -22,6 +22,10 @@ struct SimulationOptions {
     int integrator = -1;           ///< -1: the model's own; else an IntegratorKind
     std::string csvPath;           ///< "" = no CSV
     double outputInterval = -1;    ///< <0: the model's own
+    /// Build coincident perpendicular hinges (massless parts with one child at
+    /// the same point) as one Universal/Gimbal mobilizer: the same dynamics
+    /// with fewer bodies. Off builds one Pin per part.
+    bool mergeCoincidentHinges = true;
 };
 
 /// Summary of one fixed-step run, for benchmarks.

@@ -22,17 +22,18 @@ Rotation xyz(const rotorsim::Vec3& a) {
 /// It depends on the hub's own coordinate, which a time-only Motion cannot.
 class SwashplateCoupling : public SimTK::Function {
 public:
-    SwashplateCoupling(const RotorRuntime* rotor, double az0) : m_rotor(rotor), m_az0(az0) {}
+    SwashplateCoupling(const RotorRuntime* rotor, double az0, double pitchSign)
+        : m_rotor(rotor), m_az0(az0), m_sign(pitchSign) {}
     Real calcValue(const Vector& x) const override {
         const auto& c = m_rotor->controls;
         const double psi = x[0] + m_az0;
-        return x[1] - (c.theta0 + c.theta1s * std::sin(psi) + c.theta1c * std::cos(psi));
+        return m_sign * x[1] - (c.theta0 + c.theta1s * std::sin(psi) + c.theta1c * std::cos(psi));
     }
     Real calcDerivative(const Array_<int>& d, const Vector& x) const override {
         const auto& c = m_rotor->controls;
         const double psi = x[0] + m_az0;
         const double s = std::sin(psi), co = std::cos(psi);
-        if (d.size() == 1) return d[0] == 0 ? -(c.theta1s * co - c.theta1c * s) : 1.0;
+        if (d.size() == 1) return d[0] == 0 ? -(c.theta1s * co - c.theta1c * s) : m_sign;
         if (d.size() == 2 && d[0] == 0 && d[1] == 0) return c.theta1s * s + c.theta1c * co;
         if (d.size() == 3 && d[0] == 0 && d[1] == 0 && d[2] == 0) return c.theta1s * co - c.theta1c * s;
         return 0.0;
@@ -42,7 +43,7 @@ public:
 
 private:
     const RotorRuntime* m_rotor;
-    double m_az0;
+    double m_az0, m_sign;
 };
 
 } // namespace
@@ -54,45 +55,96 @@ SimTK::MassProperties toSimbody(const MassProperties& m) {
     return SimTK::MassProperties(m.mass, com, central.shiftFromMassCenter(com, m.mass));
 }
 
-Assembly::Assembly(const ModelDesc& model) : m_model(model), matter(system), forces(system) {
+Assembly::Assembly(const ModelDesc& model, bool merge) : m_model(model), matter(system), forces(system) {
     forces.setNumberOfThreads(1);
     const auto& ps = m_model.parts;
     parts.resize(ps.size());
-    for (size_t i = 0; i < ps.size(); ++i) {
+    std::vector<std::vector<int>> children(ps.size());
+    for (size_t i = 0; i < ps.size(); ++i)
+        if (ps[i].parent != "ground") children[findPart(ps[i].parent)].push_back(static_cast<int>(i));
+    auto isActivePin = [&](int i) {
         const auto& p = ps[i];
-        const Body::Rigid body(toSimbody(p.mass));
+        return p.joint.type == JointType::Pin && !(p.kind == PartKind::Feathering && !p.featheringActive);
+    };
+    auto isZero = [](const rotorsim::Vec3& v) { return v.x == 0 && v.y == 0 && v.z == 0; };
+    std::vector<bool> done(ps.size(), false);
+    for (size_t i = 0; i < ps.size(); ++i) {
+        if (done[i]) continue;
+        const auto& p = ps[i];
         MobilizedBody parent = matter.Ground();
-        if (p.parent != "ground") {
-            const int pi = findPart(p.parent);
-            parent = matter.updMobilizedBody(parts[pi].mobod);
-        }
+        if (p.parent != "ground") parent = matter.updMobilizedBody(parts[findPart(p.parent)].mobod);
         const Transform X_PJ(xyz(p.joint.orientation), toVec(p.joint.location));
         const std::string& n = p.name;
-        bool welded = p.joint.type == JointType::Rigid ||
-                      (p.kind == PartKind::Feathering && !p.featheringActive);
-        MobilizedBodyIndex mbx;
+        const bool welded = p.joint.type == JointType::Rigid ||
+                            (p.kind == PartKind::Feathering && !p.featheringActive);
         if (p.joint.type == JointType::Free) {
-            MobilizedBody::Free mb(parent, Transform(), body, Transform());
-            mbx = mb.getMobilizedBodyIndex();
+            MobilizedBody::Free mb(parent, Transform(), Body::Rigid(toSimbody(p.mass)), Transform());
+            parts[i].mobod = mb.getMobilizedBodyIndex();
             parts[i].isFree = true;
             for (const char* s : {"qw", "qx", "qy", "qz", "x", "y", "z"}) qNames.push_back(n + "." + s);
             for (const char* s : {"wx", "wy", "wz", "vx", "vy", "vz"}) uNames.push_back(n + "." + s);
-        } else if (p.joint.type == JointType::Ground || welded) {
-            MobilizedBody::Weld mb(parent, X_PJ, body, Transform());
-            mbx = mb.getMobilizedBodyIndex();
-        } else {
-            const UnitVec3 axis(toVec(p.joint.axis));
-            const Rotation R_JF(axis, ZAxis);
+            continue;
+        }
+        if (p.joint.type == JointType::Ground || welded) {
+            MobilizedBody::Weld mb(parent, X_PJ, Body::Rigid(toSimbody(p.mass)), Transform());
+            parts[i].mobod = mb.getMobilizedBodyIndex();
+            continue;
+        }
+        // a chain of up to three coincident pins with mutually perpendicular axes,
+        // every one but the last massless with a single child: one mobilizer
+        std::vector<int> chain{static_cast<int>(i)};
+        while (merge && chain.size() < 3) {
+            const int last = chain.back();
+            if (ps[last].mass.mass > 0 || children[last].size() != 1) break;
+            const int c = children[last].front();
+            if (!isActivePin(c) || !isZero(ps[c].joint.location) || !isZero(ps[c].joint.orientation)) break;
+            const SimTK::Vec3 ac = toVec(ps[c].joint.axis);
+            bool perpendicular = true;
+            for (int k : chain) perpendicular = perpendicular && std::fabs(dot(toVec(ps[k].joint.axis), ac)) < 1e-12;
+            if (!perpendicular) break;
+            chain.push_back(c);
+        }
+        const int owner = chain.back();
+        const Body::Rigid body(toSimbody(ps[owner].mass));
+        const UnitVec3 e1(toVec(ps[chain[0]].joint.axis));
+        MobilizedBodyIndex mbx;
+        std::vector<double> sign(chain.size(), 1.0);
+        if (chain.size() == 1) {
+            const Rotation R_JF(e1, ZAxis);
             MobilizedBody::Pin mb(parent, X_PJ * Transform(R_JF), body, Transform(R_JF));
             mbx = mb.getMobilizedBodyIndex();
-            parts[i].isPin = true;
-            qNames.push_back(n + ".angle");
-            uNames.push_back(n + ".rate");
-            const auto& s = p.joint.spring;
-            if (s.stiffness > 0 || s.damping > 0 || s.hasStops || !s.damperForceVsRate.empty())
-                pins.push_back(PinRuntime{mbx, s});
+        } else {
+            const UnitVec3 e2(toVec(ps[chain[1]].joint.axis));
+            const UnitVec3 e3(cross(e1, e2));
+            if (chain.size() == 3 && dot(e3, toVec(ps[chain[2]].joint.axis)) < 0) sign[2] = -1;
+            Mat33 m;
+            m.col(0) = SimTK::Vec3(e1);
+            m.col(1) = SimTK::Vec3(e2);
+            m.col(2) = SimTK::Vec3(e3);
+            const Rotation R_JF(m, true);
+            if (chain.size() == 2) {
+                MobilizedBody::Universal mb(parent, X_PJ * Transform(R_JF), body, Transform(R_JF));
+                mbx = mb.getMobilizedBodyIndex();
+            } else {
+                MobilizedBody::Gimbal mb(parent, X_PJ * Transform(R_JF), body, Transform(R_JF));
+                mbx = mb.getMobilizedBodyIndex();
+            }
         }
-        parts[i].mobod = mbx;
+        for (size_t k = 0; k < chain.size(); ++k) {
+            const int j = chain[k];
+            BuiltPart& bp = parts[j];
+            bp.mobod = mbx;
+            bp.qIndex = static_cast<int>(k);
+            bp.qSign = sign[k];
+            bp.isPin = true;
+            bp.ownsBody = j == owner;
+            done[j] = true;
+            qNames.push_back(ps[j].name + ".angle");
+            uNames.push_back(ps[j].name + ".rate");
+            const auto& sp = ps[j].joint.spring;
+            if (sp.stiffness > 0 || sp.damping > 0 || sp.hasStops || !sp.damperForceVsRate.empty())
+                pins.push_back(PinRuntime{bp, sp});
+        }
     }
 
     for (const auto& rd : m_model.rotors) {
@@ -102,7 +154,7 @@ Assembly::Assembly(const ModelDesc& model) : m_model(model), matter(system), for
         rt.driveTorque = rd.drive.torque;
         rt.speedRef = rd.speed;
         const int hubIdx = findPart(rd.hubPart);
-        rt.hub = parts[hubIdx].mobod;
+        rt.hub = parts[hubIdx];
         rt.feathering.resize(rd.bladeCount);
         rt.azimuthOffset.assign(rd.bladeCount, 0.0);
         rotors.push_back(rt);
@@ -125,7 +177,7 @@ Assembly::Assembly(const ModelDesc& model) : m_model(model), matter(system), for
             const SimTK::Vec3 xdir = X_HF.R().x();
             rt.azimuthOffset[k] = rd.direction * std::atan2(xdir[1], xdir[0]);
             if (!parts[fi].isPin) continue; // feathering switched off
-            rt.feathering[k] = parts[fi].mobod;
+            rt.feathering[k] = parts[fi];
             if (rd.feathering == FeatheringMode::PitchLink) {
                 const double I = calcInertiaOutboard(fi);
                 const double wp = rd.speed > 0 ? 10 * rd.speed : 100.0; // pitch mode at 10/rev
@@ -137,13 +189,16 @@ Assembly::Assembly(const ModelDesc& model) : m_model(model), matter(system), for
                 rt.linkDamping[k] = C;
                 continue;
             }
-            Array_<MobilizedBodyIndex> bodies{rt.hub, parts[fi].mobod};
-            Array_<MobilizerQIndex> qs{MobilizerQIndex(0), MobilizerQIndex(0)};
-            Constraint::CoordinateCoupler(matter, new SwashplateCoupling(&rt, rt.azimuthOffset[k]), bodies, qs);
+            Array_<MobilizedBodyIndex> bodies{rt.hub.mobod, parts[fi].mobod};
+            Array_<MobilizerQIndex> qs{MobilizerQIndex(rt.hub.qIndex), MobilizerQIndex(parts[fi].qIndex)};
+            Constraint::CoordinateCoupler(matter, new SwashplateCoupling(&rt, rt.azimuthOffset[k], parts[fi].qSign),
+                                          bodies, qs);
             ++m_numConstraints;
         }
         if (rd.drive.mode == DriveMode::PrescribedSpeed) {
-            Motion::Steady(matter.updMobilizedBody(rt.hub), rd.speed * 1.0);
+            if (rt.hub.qIndex != 0 || !parts[hubIdx].ownsBody)
+                throw ModelError(rd.sourceFile, rd.sourceLine, "rotor", "a prescribed-speed hub must be its own pin joint");
+            Motion::Steady(matter.updMobilizedBody(rt.hub.mobod), rd.speed * 1.0);
         }
         (void)hubIdx;
     }
@@ -189,24 +244,24 @@ State Assembly::makeInitialState() const {
     State s = system.getDefaultState();
     for (size_t i = 0; i < m_model.parts.size(); ++i) {
         const auto& p = m_model.parts[i];
-        const auto& mb = matter.getMobilizedBody(parts[i].mobod);
-        if (parts[i].isPin) {
-            mb.setOneQ(s, 0, p.joint.initialAngle);
-            mb.setOneU(s, 0, p.joint.initialRate);
-        }
+        const auto& bp = parts[i];
+        if (!bp.isPin) continue;
+        const auto& mb = matter.getMobilizedBody(bp.mobod);
+        mb.setOneQ(s, bp.qIndex, bp.qSign * p.joint.initialAngle);
+        mb.setOneU(s, bp.qIndex, bp.qSign * p.joint.initialRate);
     }
     // pitch must start on the swashplate
     for (const auto& rt : rotors) {
-        const auto& hub = matter.getMobilizedBody(rt.hub);
-        const double psiHub = hub.getOneQ(s, 0);
-        const double rate = hub.getOneU(s, 0);
+        const double psiHub = rt.hub.getQ(matter, s);
+        const double rate = rt.hub.getU(matter, s);
         for (size_t k = 0; k < rt.feathering.size(); ++k) {
-            if (!rt.feathering[k].isValid()) continue;
+            const auto& f = rt.feathering[k];
+            if (!f.mobod.isValid()) continue;
             double th, dth;
             calcSwashplatePitch(rt.controls, psiHub + rt.azimuthOffset[k], th, dth);
-            const auto& f = matter.getMobilizedBody(rt.feathering[k]);
-            f.setOneQ(s, 0, th);
-            f.setOneU(s, 0, rate * dth);
+            const auto& mb = matter.getMobilizedBody(f.mobod);
+            mb.setOneQ(s, f.qIndex, f.qSign * th);
+            mb.setOneU(s, f.qIndex, f.qSign * rate * dth);
         }
     }
     for (size_t i = 0; i < m_model.parts.size(); ++i) {
@@ -227,6 +282,9 @@ State Assembly::changeMass(const std::string& part, const MassProperties& m, con
     const int i = findPart(part);
     if (i < 0) throw UsageError("unknown part '" + part + "'");
     if (m.mass < 0 || !std::isfinite(m.mass)) throw UsageError("mass of '" + part + "' must be finite and not negative");
+    if (!parts[i].ownsBody)
+        throw UsageError("part '" + part + "' is a massless hinge merged into the mobilizer of the part outboard of it "
+                         "(coincident hinges): change that part's mass instead");
     m_model.parts[i].mass = m;
     matter.updMobilizedBody(parts[i].mobod).setDefaultMassProperties(toSimbody(m));
     system.realizeTopology();

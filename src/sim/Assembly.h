@@ -11,12 +11,40 @@
 
 namespace rotorsim {
 
+/// Where a part lives in the Simbody tree. Coincident pins (massless parts
+/// with one child at the same point) share one Universal or Gimbal mobilizer;
+/// each part's hinge angle is then coordinate qIndex of that mobilizer, times qSign.
+struct BuiltPart {
+    SimTK::MobilizedBodyIndex mobod;
+    int qIndex = 0;
+    double qSign = 1;
+    bool isPin = false;
+    bool isFree = false;
+    bool ownsBody = true; ///< false for a massless hinge merged into its child's mobilizer
+
+    double getQ(const SimTK::SimbodyMatterSubsystem& m, const SimTK::State& s) const {
+        return qSign * m.getMobilizedBody(mobod).getOneQ(s, qIndex);
+    }
+    double getU(const SimTK::SimbodyMatterSubsystem& m, const SimTK::State& s) const {
+        return qSign * m.getMobilizedBody(mobod).getOneU(s, qIndex);
+    }
+    void applyTorque(const SimTK::SimbodyMatterSubsystem& m, const SimTK::State& s, double tau,
+                     SimTK::Vector& mobilityForces) const {
+        m.getMobilizedBody(mobod).applyOneMobilityForce(s, qIndex, qSign * tau, mobilityForces);
+    }
+};
+
+struct PinRuntime {
+    BuiltPart joint;
+    HingeSpring spring;
+};
+
 /// Values the force adapters and constraints read while running. Owned by the
 /// Assembly; adapters hold a pointer. One per System (no globals).
 struct RotorRuntime {
     RotorDesc desc;
-    SimTK::MobilizedBodyIndex hub;
-    std::vector<SimTK::MobilizedBodyIndex> feathering; ///< per blade, invalid if none
+    BuiltPart hub;
+    std::vector<BuiltPart> feathering;                   ///< per blade; mobod invalid if none
     std::vector<double> azimuthOffset;                   ///< blade azimuth at hub q = 0 [rad]
     SwashplateControls controls;
     std::vector<double> linkStiffness, linkDamping;     ///< per blade, pitch-link mode
@@ -25,20 +53,9 @@ struct RotorRuntime {
     mutable double lastDriveTorque = 0;
 };
 
-struct PinRuntime {
-    SimTK::MobilizedBodyIndex mobod;
-    HingeSpring spring;
-};
-
-struct BuiltPart {
-    SimTK::MobilizedBodyIndex mobod;
-    bool isPin = false;
-    bool isFree = false;
-};
-
 class Assembly {
 public:
-    explicit Assembly(const ModelDesc& model);
+    explicit Assembly(const ModelDesc& model, bool mergeCoincidentHinges = true);
     Assembly(const Assembly&) = delete;
 
     /// Initial state: hinge angles and rates, root pose and velocity, hub speeds.

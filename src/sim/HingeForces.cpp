@@ -20,9 +20,9 @@ public:
     explicit HingeForceImpl(const Assembly* a) : m_a(a) {}
 
     void calcForce(const State& s, Vector_<SpatialVec>&, Vector_<SimTK::Vec3>&, Vector& mobilityForces) const override {
+        const auto& matter = m_a->matter;
         for (const auto& p : m_a->pins) {
-            const auto& mb = m_a->matter.getMobilizedBody(p.mobod);
-            const double q = mb.getOneQ(s, 0), u = mb.getOneU(s, 0);
+            const double q = p.joint.getQ(matter, s), u = p.joint.getU(matter, s);
             const auto& sp = p.spring;
             double tau = -sp.stiffness * (q - sp.restAngle) - sp.damping * u;
             if (!sp.damperForceVsRate.empty()) tau -= sp.damperArm * damperForce(sp, sp.damperArm * u);
@@ -30,14 +30,14 @@ public:
                 if (q > sp.upperStop) tau -= sp.stopStiffness * (q - sp.upperStop) + sp.stopDamping * u;
                 else if (q < sp.lowerStop) tau -= sp.stopStiffness * (q - sp.lowerStop) + sp.stopDamping * u;
             }
-            mb.applyOneMobilityForce(s, 0, tau, mobilityForces);
+            p.joint.applyTorque(matter, s, tau, mobilityForces);
         }
     }
 
     Real calcPotentialEnergy(const State& s) const override {
         double pe = 0;
         for (const auto& p : m_a->pins) {
-            const double q = m_a->matter.getMobilizedBody(p.mobod).getOneQ(s, 0);
+            const double q = p.joint.getQ(m_a->matter, s);
             const auto& sp = p.spring;
             pe += 0.5 * sp.stiffness * (q - sp.restAngle) * (q - sp.restAngle);
             if (sp.hasStops) {
@@ -68,18 +68,17 @@ public:
     explicit DriveForceImpl(const Assembly* a) : m_a(a) {}
     void calcForce(const State& s, Vector_<SpatialVec>&, Vector_<SimTK::Vec3>&, Vector& mobilityForces) const override {
         for (const auto& r : m_a->rotors) {
-            const auto& mb = m_a->matter.getMobilizedBody(r.hub);
             double tau = 0;
             switch (r.desc.drive.mode) {
             case DriveMode::ConstantTorque: tau = r.driveTorque; break;
             case DriveMode::Governor:
-                tau = r.driveTorque + r.desc.drive.gain * (r.speedRef - mb.getOneU(s, 0));
+                tau = r.driveTorque + r.desc.drive.gain * (r.speedRef - r.hub.getU(m_a->matter, s));
                 tau = std::clamp(tau, 0.0, r.desc.drive.maxTorque);
                 break;
             default: break;
             }
             r.lastDriveTorque = tau;
-            if (tau != 0) mb.applyOneMobilityForce(s, 0, tau, mobilityForces);
+            if (tau != 0) r.hub.applyTorque(m_a->matter, s, tau, mobilityForces);
         }
     }
     Real calcPotentialEnergy(const State&) const override { return 0; }
@@ -99,32 +98,32 @@ public:
     void calcForce(const State& s, Vector_<SpatialVec>&, Vector_<SimTK::Vec3>&, Vector& mobilityForces) const override {
         for (const auto& r : m_a->rotors) {
             if (r.linkStiffness.empty()) continue;
-            const auto& hub = m_a->matter.getMobilizedBody(r.hub);
-            const double psiHub = hub.getOneQ(s, 0), rate = hub.getOneU(s, 0);
+            const auto& matter = m_a->matter;
+            const double psiHub = r.hub.getQ(matter, s), rate = r.hub.getU(matter, s);
             double hubTorque = 0;
             for (size_t k = 0; k < r.feathering.size(); ++k) {
-                if (!r.feathering[k].isValid() || r.linkStiffness[k] <= 0) continue;
-                const auto& f = m_a->matter.getMobilizedBody(r.feathering[k]);
+                const auto& f = r.feathering[k];
+                if (!f.mobod.isValid() || r.linkStiffness[k] <= 0) continue;
                 double th, dth;
                 calcSwashplatePitch(r.controls, psiHub + r.azimuthOffset[k], th, dth);
-                const double e = f.getOneQ(s, 0) - th, edot = f.getOneU(s, 0) - dth * rate;
+                const double e = f.getQ(matter, s) - th, edot = f.getU(matter, s) - dth * rate;
                 const double load = r.linkStiffness[k] * e + r.linkDamping[k] * edot;
-                f.applyOneMobilityForce(s, 0, -load, mobilityForces);
+                f.applyTorque(matter, s, -load, mobilityForces);
                 hubTorque += load * dth;
             }
-            if (hubTorque != 0) hub.applyOneMobilityForce(s, 0, hubTorque, mobilityForces);
+            if (hubTorque != 0) r.hub.applyTorque(matter, s, hubTorque, mobilityForces);
         }
     }
     Real calcPotentialEnergy(const State& s) const override {
         double pe = 0;
         for (const auto& r : m_a->rotors) {
             if (r.linkStiffness.empty()) continue;
-            const double psiHub = m_a->matter.getMobilizedBody(r.hub).getOneQ(s, 0);
+            const double psiHub = r.hub.getQ(m_a->matter, s);
             for (size_t k = 0; k < r.feathering.size(); ++k) {
-                if (!r.feathering[k].isValid() || r.linkStiffness[k] <= 0) continue;
+                if (!r.feathering[k].mobod.isValid() || r.linkStiffness[k] <= 0) continue;
                 double th, dth;
                 calcSwashplatePitch(r.controls, psiHub + r.azimuthOffset[k], th, dth);
-                const double e = m_a->matter.getMobilizedBody(r.feathering[k]).getOneQ(s, 0) - th;
+                const double e = r.feathering[k].getQ(m_a->matter, s) - th;
                 pe += 0.5 * r.linkStiffness[k] * e * e;
             }
         }

@@ -27,7 +27,7 @@ std::string segmentChannel(const PartDesc& p) {
 } // namespace
 
 struct Simulation::Impl {
-    explicit Impl(const ModelDesc& model) : asmb(model) {}
+    Impl(const ModelDesc& model, bool merge) : asmb(model, merge) {}
     Assembly asmb;
     std::unique_ptr<Stepper> stepper;
     double dt = 1e-3;
@@ -94,21 +94,17 @@ struct Simulation::Impl {
             addChannel("r_deg_s", rate(2));
         }
         for (const auto& r : asmb.rotors) {
-            const MobilizedBodyIndex hub = r.hub;
+            const BuiltPart hub = r.hub;
             const RotorRuntime* rp = &r;
             const std::string n = r.desc.name;
             addChannel(n + "_azimuth_deg", [&matter, hub](const State& s) {
-                double a = std::fmod(matter.getMobilizedBody(hub).getOneQ(s, 0), 2 * kPi);
+                double a = std::fmod(hub.getQ(matter, s), 2 * kPi);
                 if (a < 0) a += 2 * kPi;
                 return a * kRad2Deg;
             });
-            addChannel(n + "_revs", [&matter, hub](const State& s) {
-                return std::floor(matter.getMobilizedBody(hub).getOneQ(s, 0) / (2 * kPi));
-            });
-            addChannel(n + "_omega_rad_s", [&matter, hub](const State& s) { return matter.getMobilizedBody(hub).getOneU(s, 0); });
-            addChannel(n + "_rpm", [&matter, hub](const State& s) {
-                return matter.getMobilizedBody(hub).getOneU(s, 0) * 60 / (2 * kPi);
-            });
+            addChannel(n + "_revs", [&matter, hub](const State& s) { return std::floor(hub.getQ(matter, s) / (2 * kPi)); });
+            addChannel(n + "_omega_rad_s", [&matter, hub](const State& s) { return hub.getU(matter, s); });
+            addChannel(n + "_rpm", [&matter, hub](const State& s) { return hub.getU(matter, s) * 60 / (2 * kPi); });
             addChannel(n + "_drive_torque_N_m", [rp](const State&) { return rp->lastDriveTorque; });
         }
         for (size_t i = 0; i < model.parts.size(); ++i) {
@@ -117,8 +113,8 @@ struct Simulation::Impl {
             const bool seg = p.role == HingeRole::SegmentFlap || p.role == HingeRole::SegmentLag ||
                              p.role == HingeRole::SegmentTorsion;
             const std::string name = seg && p.blade >= 0 && p.segment >= 0 ? segmentChannel(p) : p.name + "_deg";
-            const MobilizedBodyIndex mbx = asmb.parts[i].mobod;
-            addChannel(name, [&matter, mbx](const State& s) { return matter.getMobilizedBody(mbx).getOneQ(s, 0) * kRad2Deg; });
+            const BuiltPart bp = asmb.parts[i];
+            addChannel(name, [&matter, bp](const State& s) { return bp.getQ(matter, s) * kRad2Deg; });
         }
     }
 
@@ -197,7 +193,7 @@ struct Simulation::Impl {
     }
 };
 
-Simulation::Simulation(const ModelDesc& model, const SimulationOptions& opts) : m_impl(std::make_unique<Impl>(model)) {
+Simulation::Simulation(const ModelDesc& model, const SimulationOptions& opts) : m_impl(std::make_unique<Impl>(model, opts.mergeCoincidentHinges)) {
     auto& im = *m_impl;
     const auto& set = model.settings;
     im.dt = opts.dt > 0 ? opts.dt : set.dt;
