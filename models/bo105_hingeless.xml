@@ -15,10 +15,11 @@
      uniform EI_flap = 3.0e4 N m^2 puts the first rotating flap frequency near
      Padfield's lambda_beta = 1.117/rev; EI_lag = 1.4e5 N m^2 puts the first lag
      mode near 0.65/rev (soft in-plane). Stiffness-proportional damping 1e-3 s.
-     The stiff segment modes need a step of 0.25 ms with RK4 (DESIGN.md). -->
+     RK4 is stable with this structure up to a 0.8 ms step and diverges at 1 ms
+     (the stiffest segment modes); 0.5 ms keeps a 1.6x margin. -->
 <rotorsim name="bo105_hingeless" version="1">
   <simulation integrator="rk4">
-    <dt value="0.00025" unit="s"/>
+    <dt value="0.0005" unit="s"/>
     <duration value="3" unit="s"/>
     <output_interval value="0.01" unit="s"/>
   </simulation>
