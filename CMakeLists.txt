@@ -9,6 +9,8 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+# installed binaries find the installed library
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../lib")
 
 option(ROTORSIM_BUILD_TESTS "Build the test suite" ON)
 

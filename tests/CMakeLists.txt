@@ -13,6 +13,7 @@ set(ROTORSIM_TESTS
   test_swashplate
   test_cli
   test_atmosphere
+  test_hinge_forces
 )
 foreach(t ${ROTORSIM_TESTS})
   add_executable(${t} ${t}.cpp)

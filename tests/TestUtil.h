@@ -14,9 +14,10 @@ namespace rt {
 
 constexpr double kPi = 3.14159265358979323846;
 
-/// Angular frequency [rad/s] from the zero crossings (about the mean) of a
-/// sampled free response, linear interpolation between samples. Uses every
-/// crossing from the first to the last (an integer number of half periods).
+/// Angular frequency [rad/s] of a sampled free response from its upward
+/// crossings of the mean, linearly interpolated between samples. Timing
+/// crossings of one direction only cancels any offset of the crossing level
+/// (the mean of a record that is not a whole number of periods).
 inline double zeroCrossingFrequency(const std::vector<double>& t, const std::vector<double>& y) {
     double mean = 0;
     for (double v : y) mean += v;
@@ -24,11 +25,10 @@ inline double zeroCrossingFrequency(const std::vector<double>& t, const std::vec
     std::vector<double> tc;
     for (size_t i = 1; i < y.size(); ++i) {
         const double a = y[i - 1] - mean, b = y[i] - mean;
-        if ((a < 0 && b >= 0) || (a > 0 && b <= 0)) tc.push_back(t[i - 1] + (t[i] - t[i - 1]) * a / (a - b));
+        if (a < 0 && b >= 0) tc.push_back(t[i - 1] + (t[i] - t[i - 1]) * a / (a - b));
     }
-    if (tc.size() < 3) return 0;
-    const double halfPeriods = static_cast<double>(tc.size() - 1);
-    return kPi * halfPeriods / (tc.back() - tc.front());
+    if (tc.size() < 2) return 0;
+    return 2 * kPi * static_cast<double>(tc.size() - 1) / (tc.back() - tc.front());
 }
 
 /// Frequency [rad/s] of the largest Hann-windowed DFT magnitude of y(t)
