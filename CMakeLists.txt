@@ -25,6 +25,9 @@ include(cmake/RotorsimSimbody.cmake)
 # --- aero/: plain C++ on Eigen, knows no Simbody ---------------------------
 add_library(rotorsim_aero OBJECT
   aero/Atmosphere.cpp
+  aero/Airfoil.cpp
+  aero/BladeElement.cpp
+  aero/Inflow.cpp
 )
 target_include_directories(rotorsim_aero PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rotorsim_aero PUBLIC Eigen3::Eigen)
@@ -47,6 +50,8 @@ add_library(rotorsim SHARED
   src/sim/Simulation.cpp
   src/sim/Integrators.cpp
   src/sim/Recorder.cpp
+  src/sim/RotorAero.cpp
+  src/sim/RotorTest.cpp
   $<TARGET_OBJECTS:rotorsim_model>
   $<TARGET_OBJECTS:rotorsim_aero>
 )

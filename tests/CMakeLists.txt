@@ -14,6 +14,7 @@ set(ROTORSIM_TESTS
   test_cli
   test_atmosphere
   test_hinge_forces
+  test_rotor_closed_form
 )
 foreach(t ${ROTORSIM_TESTS})
   add_executable(${t} ${t}.cpp)

@@ -130,6 +130,7 @@ void expandRotor(const RotorSpec& r, ModelDesc& model) {
     rd.feathering = r.feathering;
     rd.pitchLinkStiffness = r.pitchLinkStiffness;
     rd.pitchLinkDamping = r.pitchLinkDamping;
+    rd.aero = r.aero;
     rd.sourceFile = r.file;
     rd.sourceLine = r.line;
     rd.featheringParts.assign(r.blades, "");

@@ -55,6 +55,7 @@ struct RotorSpec {
     SwashplateControls controls;
     FeatheringMode feathering = FeatheringMode::PitchLink;
     double pitchLinkStiffness = 0, pitchLinkDamping = -1;
+    RotorAeroDesc aero;
     double hubMass = 0, hubPolarInertia = 0, hubTransverseInertia = 0;
     std::vector<HingeSpec> hinges;   ///< in order from the hub outwards
     BladeSpec blade;

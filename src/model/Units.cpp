@@ -37,6 +37,7 @@ const std::map<std::string, Base>& baseUnits() {
         {"J", {1, dim(1, 2, -2, 0)}},
         {"W", {1, dim(1, 2, -3, 0)}},  {"kW", {1e3, dim(1, 2, -3, 0)}},
         {"hp", {745.69987158227, dim(1, 2, -3, 0)}},
+        {"K", {1, kTemperature}},
     };
     return table;
 }
@@ -76,7 +77,7 @@ bool parseUnit(const std::string& unitIn, Parsed& out, std::string& why) {
         }
         const int p = sign * power;
         out.scale *= std::pow(it->second.scale, p);
-        for (int k = 0; k < 4; ++k) out.dim.e[k] += p * it->second.dim.e[k];
+        for (int k = 0; k < 5; ++k) out.dim.e[k] += p * it->second.dim.e[k];
         if (j < unit.size()) sign = unit[j] == '/' ? -1 : +1;
         i = j + 1;
         if (j == unit.size()) break;
@@ -86,7 +87,7 @@ bool parseUnit(const std::string& unitIn, Parsed& out, std::string& why) {
 }
 
 std::string describe(const Dim& d) {
-    static const std::map<std::array<int, 4>, std::string> names = {
+    static const std::map<std::array<int, 5>, std::string> names = {
         {kDimless.e, "a dimensionless number (1)"},
         {kLength.e, "a length (m, ft, in, mm)"},
         {kMass.e, "a mass (kg, lb, slug)"},
@@ -104,11 +105,14 @@ std::string describe(const Dim& d) {
         {kMassPerLength.e, "a mass per length (kg/m)"},
         {kBendingStiffness.e, "a bending stiffness (N*m^2)"},
         {kForcePerVelocity.e, "a force per velocity (N*s/m)"},
+        {kPerAngle.e, "a per-angle slope (1/rad, 1/deg)"},
+        {kPerAngle2.e, "a per-angle-squared coefficient (1/rad^2)"},
+        {kTemperature.e, "a temperature difference (K)"},
     };
     auto it = names.find(d.e);
     if (it != names.end()) return it->second;
     std::ostringstream os;
-    os << "kg^" << d.e[0] << "*m^" << d.e[1] << "*s^" << d.e[2] << "*rad^" << d.e[3];
+    os << "kg^" << d.e[0] << "*m^" << d.e[1] << "*s^" << d.e[2] << "*rad^" << d.e[3] << "*K^" << d.e[4];
     return os.str();
 }
 

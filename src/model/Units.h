@@ -7,9 +7,9 @@
 
 namespace rotorsim::units {
 
-/// Exponents of mass, length, time and angle.
+/// Exponents of mass, length, time, angle and temperature.
 struct Dim {
-    std::array<int, 4> e{0, 0, 0, 0};
+    std::array<int, 5> e{0, 0, 0, 0, 0};
     bool operator==(const Dim& o) const { return e == o.e; }
     bool operator!=(const Dim& o) const { return e != o.e; }
 };
@@ -26,7 +26,7 @@ bool parseUnit(const std::string& unit, Parsed& out, std::string& why);
 std::string describe(const Dim& d);
 
 // Dimensions used by the model reader.
-inline constexpr Dim dim(int m, int l, int t, int a) { return Dim{{m, l, t, a}}; }
+inline constexpr Dim dim(int m, int l, int t, int a, int k = 0) { return Dim{{m, l, t, a, k}}; }
 inline const Dim kDimless = dim(0, 0, 0, 0);
 inline const Dim kLength = dim(0, 1, 0, 0);
 inline const Dim kMass = dim(1, 0, 0, 0);
@@ -44,5 +44,8 @@ inline const Dim kRotDamping = dim(1, 2, -1, -1);
 inline const Dim kMassPerLength = dim(1, -1, 0, 0);
 inline const Dim kBendingStiffness = dim(1, 3, -2, 0); // N m^2
 inline const Dim kForcePerVelocity = dim(1, 0, -1, 0);
+inline const Dim kPerAngle = dim(0, 0, 0, -1);
+inline const Dim kPerAngle2 = dim(0, 0, 0, -2);
+inline const Dim kTemperature = dim(0, 0, 0, 0, 1);
 
 } // namespace rotorsim::units

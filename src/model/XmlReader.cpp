@@ -344,6 +344,174 @@ void readSwashplate(Elem& e, FeatheringMode& mode, double& k, double& c) {
     e.finish();
 }
 
+// Airfoil table CSV: rows alpha, Mach, cl, cd, cm on a rectangular grid.
+AirfoilDesc readAirfoilTable(Elem& e, const std::string& name) {
+    const std::string file = e.attr("file");
+    double sa = 1;
+    if (auto u = e.optAttr("alpha_unit")) {
+        Parsed p;
+        std::string why;
+        if (!parseUnit(*u, p, why)) e.fail("bad unit in 'alpha_unit': " + why);
+        if (p.dim != kAngle) e.fail("alpha_unit '" + *u + "' is " + describe(p.dim) + ", expected an angle");
+        sa = p.scale;
+    }
+    auto rows = readCsv(e.resolvePath(file), e.ctx().file, e.line(), e.name());
+    AirfoilDesc a;
+    a.name = name;
+    a.table = true;
+    std::map<double, std::map<double, std::array<double, 3>>> grid; // mach -> alpha -> coefficients
+    for (auto& r : rows) {
+        if (r.size() < 5) e.fail("airfoil table '" + file + "' needs 5 columns: alpha, Mach, cl, cd, cm");
+        for (int k = 0; k < 5; ++k)
+            if (!std::isfinite(r[k])) e.fail("airfoil table '" + file + "' has an empty cell");
+        grid[r[1]][r[0] * sa] = {r[2], r[3], r[4]};
+    }
+    const auto& first = grid.begin()->second;
+    for (auto& [m, col] : grid) {
+        if (col.size() != first.size())
+            e.fail("airfoil table '" + file + "': Mach " + std::to_string(m) + " has " + std::to_string(col.size()) +
+                   " angles, Mach " + std::to_string(grid.begin()->first) + " has " + std::to_string(first.size()) +
+                   " (the grid must be rectangular)");
+        a.mach.push_back(m);
+        std::vector<double> cl, cd, cm;
+        auto it = first.begin();
+        for (auto& [al, c] : col) {
+            if (std::fabs(al - it->first) > 1e-12) e.fail("airfoil table '" + file + "': the angles differ between Mach columns");
+            ++it;
+            cl.push_back(c[0]);
+            cd.push_back(c[1]);
+            cm.push_back(c[2]);
+        }
+        a.cl.push_back(cl);
+        a.cd.push_back(cd);
+        a.cm.push_back(cm);
+    }
+    for (auto& [al, c] : first) a.alpha.push_back(al);
+    constexpr double kPi = 3.14159265358979323846;
+    if (a.alpha.front() > -kPi + 1e-9 || a.alpha.back() < kPi - 1e-9)
+        e.fail("airfoil table '" + file + "' must span alpha -180..180 deg (it is wrapped around)");
+    return a;
+}
+
+Table1 readRadialTable(Elem& e, const Dim& yDim) {
+    // x is r/R (dimensionless)
+    Table1 t = readTable(e, kDimless, yDim);
+    if (t.x.front() > 1e-9 || t.x.back() < 1 - 1e-9) e.fail("radial table must cover r/R = 0 .. 1");
+    return t;
+}
+
+void readAero(Elem& e, RotorAeroDesc& a) {
+    a.enabled = true;
+    for (auto& af : e.children("airfoil")) {
+        const std::string name = af.attr("name");
+        const std::string form = af.choice("form", {"table", "equation"}, std::string("table"));
+        AirfoilDesc d;
+        if (form == "table") {
+            d = readAirfoilTable(af, name);
+        } else {
+            d.name = name;
+            d.table = false;
+            d.liftSlope = af.quantity("lift_slope", kPerAngle, std::nullopt, "lift-curve slope, 1/rad");
+            d.alphaZeroLift = af.quantity("alpha_zero_lift", kAngle, 0.0);
+            d.clMax = af.quantity("cl_max", kDimless, 1e9);
+            d.cd0 = af.quantity("cd0", kDimless, std::nullopt, "profile drag at zero lift");
+            d.cd1 = af.quantity("cd1", kPerAngle, 0.0);
+            d.cd2 = af.quantity("cd2", kPerAngle2, 0.0);
+            d.cm0 = af.quantity("cm0", kDimless, 0.0);
+            d.flatPlateCd = af.quantity("flat_plate_cd", kDimless, 2.0);
+            if (d.clMax <= 0) af.fail("cl_max must be positive");
+        }
+        for (auto& other : a.airfoils)
+            if (other.name == name) af.fail("duplicate airfoil name '" + name + "'");
+        af.finish();
+        a.airfoils.push_back(d);
+    }
+    if (a.airfoils.empty()) e.fail("missing <airfoil>: at least one airfoil (form table or equation) is needed");
+    for (auto& sp : e.children("span")) {
+        RotorAeroDesc::Span s;
+        s.airfoil = sp.attr("airfoil");
+        bool known = false;
+        for (auto& af : a.airfoils) known = known || af.name == s.airfoil;
+        if (!known) sp.fail("unknown airfoil '" + s.airfoil + "'");
+        s.from = sp.quantity("from", kDimless, std::nullopt, "r/R where this airfoil starts");
+        s.to = sp.quantity("to", kDimless, std::nullopt, "r/R where it ends");
+        if (!(s.from >= 0 && s.to <= 1 + 1e-12 && s.from < s.to)) sp.fail("need 0 <= from < to <= 1 (fractions of R)");
+        sp.finish();
+        a.spans.push_back(s);
+    }
+    if (a.spans.empty()) {
+        if (a.airfoils.size() > 1) e.fail("several airfoils need <span from to airfoil> elements saying where each goes");
+        a.spans.push_back({0, 1, a.airfoils.front().name});
+    }
+    auto chord = e.child("chord");
+    auto chordT = e.child("chord_table");
+    if (chord && chordT) e.fail("give <chord> or <chord_table>, not both");
+    if (chord) {
+        const double c = chord->values(kLength, 1)[0];
+        if (c <= 0) chord->fail("chord must be positive");
+        a.chord = Table1{{0, 1}, {c, c}};
+    } else if (chordT) {
+        a.chord = readRadialTable(*chordT, kLength);
+        chordT->finish();
+    } else {
+        e.fail("missing required <chord> (a length) or <chord_table>");
+    }
+    auto tw = e.child("twist");
+    auto twT = e.child("twist_table");
+    if (tw && twT) e.fail("give <twist> (linear, theta_tw r/R) or <twist_table>, not both");
+    if (twT) {
+        a.twist = readRadialTable(*twT, kAngle);
+        twT->finish();
+    } else {
+        const double t = tw ? tw->values(kAngle, 1)[0] : 0.0;
+        a.twist = Table1{{0, 1}, {0, t}};
+    }
+    a.rootCutout = e.quantity("root_cutout", kDimless, 0.0);
+    if (a.rootCutout < 0 || a.rootCutout >= 1) e.fail("root_cutout is a fraction of R in [0, 1)");
+    if (auto st = e.child("stations")) {
+        a.stations = st->intAttr("count", std::nullopt);
+        if (a.stations < 1 || a.stations > 200) st->fail("count must be 1..200");
+        a.distribution = st->choice("distribution", {"uniform", "equal_annulus"}, std::string("uniform")) == "uniform"
+                             ? StationDistribution::Uniform : StationDistribution::EqualAnnulus;
+        a.tipWidth = st->quantity("tip_width", kDimless, 0.05);
+        if (a.distribution == StationDistribution::EqualAnnulus &&
+            (a.tipWidth <= 0 || a.tipWidth >= 1 - a.rootCutout || a.stations < 2))
+            st->fail("equal_annulus needs count >= 2 and 0 < tip_width < 1 - root_cutout (fractions of R)");
+        st->finish();
+    }
+    if (auto tl = e.child("tip_loss")) {
+        const std::string m = tl->choice("model", {"none", "factor", "prandtl"}, std::nullopt);
+        a.tipLoss = m == "none" ? TipLossModel::None : m == "factor" ? TipLossModel::Factor : TipLossModel::Prandtl;
+        a.tipLossFactor = tl->quantity("factor", kDimless, a.tipLoss == TipLossModel::Factor ? std::nullopt : std::optional<double>(0.97),
+                                       "B: no lift outboard of B R");
+        if (a.tipLossFactor <= 0 || a.tipLossFactor > 1) tl->fail("factor must be in (0, 1]");
+        tl->finish();
+    }
+    if (auto in = e.child("inflow")) {
+        const std::string m = in->choice("model", {"none", "uniform", "mangler_squire", "pitt_peters"}, std::nullopt);
+        a.inflow = m == "none" ? InflowModel::None : m == "uniform" ? InflowModel::Uniform
+                 : m == "mangler_squire" ? InflowModel::ManglerSquire : InflowModel::PittPeters;
+        a.manglerSquireTerms = in->intAttr("terms", 4);
+        if (a.manglerSquireTerms < 0 || a.manglerSquireTerms > 40) in->fail("terms must be 0..40");
+        in->finish();
+    }
+    // the spans must cover the aerodynamic blade
+    for (double r = a.rootCutout; r <= 1; r += 0.01) {
+        bool covered = false;
+        for (auto& s : a.spans) covered = covered || (r >= s.from - 1e-9 && r <= s.to + 1e-9);
+        if (!covered) e.fail("no <span> covers r/R = " + std::to_string(r));
+    }
+    e.finish();
+}
+
+void readAtmosphere(Elem& e, ModelDesc& m) {
+    m.atmosphere.altitude = e.quantity("altitude", kLength, 0.0);
+    m.atmosphere.temperatureOffset = e.quantity("temperature_offset", kTemperature, 0.0);
+    m.atmosphere.wind = e.vec3("wind", kVelocity, Vec3{});
+    if (m.atmosphere.altitude < -1000 || m.atmosphere.altitude > 20000) e.fail("altitude must be within -1000 .. 20000 m (ISA)");
+    e.finish();
+}
+
 HingeRole roleFromString(Elem& e, const std::string& s) {
     static const std::map<std::string, HingeRole> m = {
         {"none", HingeRole::None}, {"flap", HingeRole::Flap}, {"lag", HingeRole::Lag},
@@ -393,6 +561,7 @@ void readPart(Elem& e, const std::string& implicitParent, ModelDesc& model) {
         if (auto d = e.child("drive")) readDrive(*d, r.drive);
         if (auto c = e.child("controls")) readControls(*c, r.controls);
         if (auto sw = e.child("swashplate")) readSwashplate(*sw, r.feathering, r.pitchLinkStiffness, r.pitchLinkDamping);
+        if (auto ae = e.child("aerodynamics")) readAero(*ae, r.aero);
         model.rotors.push_back(r);
     }
     if (p.joint.type == JointType::Free) {
@@ -528,6 +697,7 @@ void readRotor(Elem& e, ModelDesc& model) {
     if (auto d = e.child("drive")) readDrive(*d, r.drive);
     if (auto c = e.child("controls")) readControls(*c, r.controls);
     if (auto sw = e.child("swashplate")) readSwashplate(*sw, r.feathering, r.pitchLinkStiffness, r.pitchLinkDamping);
+    if (auto ae = e.child("aerodynamics")) readAero(*ae, r.aero);
     auto hub = e.requireChild("hub", "hub mass and inertia");
     r.hubMass = hub.quantity("mass", kMass, std::nullopt);
     r.hubPolarInertia = hub.quantity("polar_inertia", kInertia, std::nullopt, "about the shaft");
@@ -580,6 +750,7 @@ ModelDesc readDocument(tinyxml2::XMLDocument& doc, const Ctx& ctx) {
     const int version = e.intAttr("version", 1);
     if (version != 1) e.fail("unsupported format version " + std::to_string(version) + "; this reader knows version 1");
     if (auto s = e.child("simulation")) readSimulation(*s, model);
+    if (auto a = e.child("atmosphere")) readAtmosphere(*a, model);
     for (auto& p : e.children("part")) readPart(p, "", model);
     for (auto& r : e.children("rotor")) readRotor(r, model);
     for (auto& m : e.children("mass_change")) readMassChange(m, model);

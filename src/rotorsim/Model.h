@@ -119,6 +119,54 @@ struct SwashplateControls {
     double theta0 = 0, theta1s = 0, theta1c = 0;
 };
 
+/// One airfoil: a table over (alpha, Mach) or the equation form.
+struct AirfoilDesc {
+    std::string name;
+    bool table = true;
+    std::vector<double> alpha, mach;              ///< [rad], [-] (table)
+    std::vector<std::vector<double>> cl, cd, cm;  ///< [mach][alpha] (table)
+    // equation form
+    double liftSlope = 6.2832, alphaZeroLift = 0, clMax = 1e9;
+    double cd0 = 0.01, cd1 = 0, cd2 = 0, cm0 = 0, flatPlateCd = 2.0;
+};
+
+enum class StationDistribution {
+    Uniform,      ///< equal widths from the root cut-out to the tip
+    EqualAnnulus  ///< equal annulus areas, with a separately sized tip element [seed 001]
+};
+enum class TipLossModel { None, Factor, Prandtl };
+enum class InflowModel {
+    None,          ///< no induced velocity
+    Uniform,       ///< one state: momentum / Glauert mean inflow with its apparent mass
+    ManglerSquire, ///< the same mean, distributed by Mangler & Squire
+    PittPeters     ///< three states: mean, sine and cosine first harmonics
+};
+
+/// Blade-element aerodynamics of one rotor. Radii are fractions of R.
+struct RotorAeroDesc {
+    bool enabled = false;
+    std::vector<AirfoilDesc> airfoils;
+    struct Span { double from = 0, to = 1; std::string airfoil; };
+    std::vector<Span> spans;     ///< which airfoil where (r/R)
+    Table1 chord;                ///< chord [m] vs r/R
+    Table1 twist;                ///< built-in twist [rad] vs r/R
+    double rootCutout = 0;       ///< r/R where the aerodynamic blade starts
+    int stations = 10;           ///< per blade
+    StationDistribution distribution = StationDistribution::Uniform;
+    double tipWidth = 0.05;      ///< r/R width of the tip element (EqualAnnulus)
+    TipLossModel tipLoss = TipLossModel::None;
+    double tipLossFactor = 0.97; ///< B: no lift outboard of B R
+    InflowModel inflow = InflowModel::Uniform;
+    int manglerSquireTerms = 4;
+};
+
+/// Air: ISA at an altitude with a temperature offset, and a steady wind.
+struct AtmosphereDesc {
+    double altitude = 0;          ///< [m]
+    double temperatureOffset = 0; ///< [K]
+    Vec3 wind;                    ///< air velocity in ground (NED) [m/s]
+};
+
 /// How the blade pitch follows the swashplate.
 enum class FeatheringMode {
     PitchLink,  ///< stiff spring-damper pitch link; reaction on the hub azimuth (default, fast)
@@ -140,6 +188,7 @@ struct RotorDesc {
     /// (on the inertia outboard of the feathering hinge), damping ratio 0.3.
     double pitchLinkStiffness = 0, pitchLinkDamping = -1;
     std::vector<std::string> featheringParts; ///< one per blade, "" where none
+    RotorAeroDesc aero;
     std::string sourceFile;
     int sourceLine = 0;
 };
@@ -168,6 +217,7 @@ struct ModelDesc {
     std::vector<RotorDesc> rotors;
     SimulationSettings settings;
     RootInitial initial;
+    AtmosphereDesc atmosphere;
     std::vector<MassChange> massChanges;
 
     const PartDesc* findPart(const std::string& name) const;

@@ -36,6 +36,21 @@ struct StepTiming {
     double p99StepMicroseconds = 0;
 };
 
+/// Loads of one rotor at the current state, shaft axes S (z up the shaft,
+/// x towards azimuth zero). Coefficients use rho pi R^2 (Omega R)^2 (forces)
+/// and rho pi R^2 (Omega R)^2 R (torque, moments); see docs/aerodynamics.md.
+struct RotorLoads {
+    double thrust = 0, Hforce = 0, Yforce = 0; ///< aerodynamic [N]: up the shaft; downwind; to the advancing side
+    double torque = 0, power = 0;              ///< aerodynamic torque the drive must supply [N m], power [W]
+    double CT = 0, CQ = 0, CP = 0, CH = 0, CY = 0;
+    double hubRoll = 0, hubPitch = 0;          ///< moments the rotor puts on its mount, shaft x and y [N m]
+    double hubForceZ = 0;                      ///< force the rotor puts on its mount along the shaft [N]
+    double mu = 0, lambdaClimb = 0, lambda0 = 0, lambdaS = 0, lambdaC = 0, omega = 0;
+    double psiDownwind = 0;                    ///< azimuth of the downwind direction [rad]
+    std::vector<double> tipFlap;               ///< per blade: tip elevation above the hub plane [rad]
+    std::vector<double> tipAzimuth;            ///< per blade: azimuth from downwind [rad]
+};
+
 class Simulation {
 public:
     explicit Simulation(const ModelDesc& model, const SimulationOptions& opts = {});
@@ -73,6 +88,9 @@ public:
     /// Time and state are kept.
     void setMassProperties(const std::string& part, const MassProperties& mass);
     MassProperties getMassProperties(const std::string& part) const;
+
+    /// Loads of a rotor with blade-element aerodynamics (throws UsageError otherwise).
+    RotorLoads getRotorLoads(const std::string& rotor) const;
 
     /// Total mechanical energy (kinetic + gravity + hinge springs) [J].
     double calcTotalEnergy() const;

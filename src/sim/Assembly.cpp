@@ -1,4 +1,5 @@
 #include "sim/Assembly.h"
+#include "sim/RotorAero.h"
 
 #include "rotorsim/Error.h"
 
@@ -208,7 +209,19 @@ Assembly::Assembly(const ModelDesc& model, bool merge) : m_model(model), matter(
     addHingeForces(*this);
     addDriveForces(*this);
     addPitchLinkForces(*this);
+    addRotorAerodynamics(*this);
     system.realizeTopology();
+}
+
+bool Assembly::calcX_AncestorPart(int ancestor, int part, Transform& X) const {
+    const auto& ps = m_model.parts;
+    X = Transform();
+    int k = part;
+    while (k >= 0 && k != ancestor) {
+        X = Transform(xyz(ps[k].joint.orientation), toVec(ps[k].joint.location)) * X;
+        k = ps[k].parent == "ground" ? -1 : findPart(ps[k].parent);
+    }
+    return k == ancestor;
 }
 
 // Inertia of part i and everything outboard of it about part i's pin axis

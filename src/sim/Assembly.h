@@ -11,6 +11,8 @@
 
 namespace rotorsim {
 
+struct RotorAeroRuntime;
+
 /// Where a part lives in the Simbody tree. Coincident pins (massless parts
 /// with one child at the same point) share one Universal or Gimbal mobilizer;
 /// each part's hinge angle is then coordinate qIndex of that mobilizer, times qSign.
@@ -48,6 +50,7 @@ struct RotorRuntime {
     std::vector<double> azimuthOffset;                   ///< blade azimuth at hub q = 0 [rad]
     SwashplateControls controls;
     std::vector<double> linkStiffness, linkDamping;     ///< per blade, pitch-link mode
+    std::shared_ptr<RotorAeroRuntime> aero;              ///< blade-element aerodynamics, null if none
     double driveTorque = 0; ///< base torque [N m]
     double speedRef = 0;    ///< governor reference [rad/s]
     mutable double lastDriveTorque = 0;
@@ -78,7 +81,10 @@ public:
     SimTK::MultibodySystem system;
     SimTK::SimbodyMatterSubsystem matter;
     SimTK::GeneralForceSubsystem forces;
-    std::vector<std::string> qNames, uNames; ///< state variable names, by q and u index
+    std::vector<std::string> qNames, uNames, zNames; ///< state variable names, by q, u and z index
+    SimTK::SubsystemIndex inflowSubsystem;            ///< owner of the inflow states, invalid if none
+    /// Part frame in the frame of an ancestor part at zero hinge angles; false if not a descendant.
+    bool calcX_AncestorPart(int ancestor, int part, SimTK::Transform& X) const;
 
 private:
     int m_numConstraints = 0;

@@ -4,6 +4,7 @@
 #include "sim/Assembly.h"
 #include "sim/Integrators.h"
 #include "sim/Recorder.h"
+#include "sim/RotorAero.h"
 
 #include <algorithm>
 #include <chrono>
@@ -19,6 +20,17 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kRad2Deg = 180.0 / kPi;
 constexpr double kBlowUp = 1e10; // |state| beyond this counts as diverged (SI units)
+
+// Elevation of blade k's tip above the hub plane [rad].
+double calcTipFlap(const Assembly& a, const RotorRuntime& r, const State& s, int k, double* psiOut = nullptr) {
+    const auto& ar = *r.aero;
+    const Transform X_GS = calcShaftFrame(a, ar, s);
+    const auto& tip = ar.tips[k];
+    const SimTK::Vec3 pG = a.matter.getMobilizedBody(tip.first.mobod).getBodyTransform(s) * tip.second;
+    const SimTK::Vec3 pS = ~X_GS * pG;
+    if (psiOut) *psiOut = std::atan2(ar.direction * pS[1], pS[0]);
+    return std::atan2(pS[2], std::sqrt(pS[0] * pS[0] + pS[1] * pS[1]));
+}
 
 std::string segmentChannel(const PartDesc& p) {
     const char* dof = p.role == HingeRole::SegmentLag ? "lag" : p.role == HingeRole::SegmentTorsion ? "torsion" : "flap";
@@ -106,6 +118,25 @@ struct Simulation::Impl {
             addChannel(n + "_omega_rad_s", [&matter, hub](const State& s) { return hub.getU(matter, s); });
             addChannel(n + "_rpm", [&matter, hub](const State& s) { return hub.getU(matter, s) * 60 / (2 * kPi); });
             addChannel(n + "_drive_torque_N_m", [rp](const State&) { return rp->lastDriveTorque; });
+            if (!r.aero) continue;
+            const Assembly* ap = &asmb;
+            auto load = [ap, rp](double RotorLoadsNow::*field) {
+                return [ap, rp, field](const State& s) { return calcRotorAero(*ap, *rp, s, nullptr).*field; };
+            };
+            addChannel(n + "_thrust_N", load(&RotorLoadsNow::thrust));
+            addChannel(n + "_aero_torque_N_m", load(&RotorLoadsNow::torque));
+            addChannel(n + "_CT", load(&RotorLoadsNow::CT));
+            addChannel(n + "_mu", load(&RotorLoadsNow::mu));
+            if (r.aero->nStates >= 1) addChannel(n + "_lambda0", load(&RotorLoadsNow::lambda0));
+            if (r.aero->nStates == 3) {
+                addChannel(n + "_lambda_s", load(&RotorLoadsNow::lambdaS));
+                addChannel(n + "_lambda_c", load(&RotorLoadsNow::lambdaC));
+            }
+            for (int k = 0; k < r.aero->blades; ++k) {
+                addChannel(n + "_b" + std::to_string(k + 1) + "_tip_flap_deg", [ap, rp, k](const State& s) {
+                    return calcTipFlap(*ap, *rp, s, k) * kRad2Deg;
+                });
+            }
         }
         for (size_t i = 0; i < model.parts.size(); ++i) {
             const auto& p = model.parts[i];
@@ -142,7 +173,8 @@ struct Simulation::Impl {
             const int ui = yi - nq;
             return ui < int(asmb.uNames.size()) ? asmb.uNames[ui] : "u[" + std::to_string(ui) + "]";
         }
-        return "z[" + std::to_string(yi - nq - nu) + "]";
+        const int zi = yi - nq - nu;
+        return zi < int(asmb.zNames.size()) ? asmb.zNames[zi] : "z[" + std::to_string(zi) + "]";
     }
 
     // First non-finite or blown-up entry of y, or -1.
@@ -318,6 +350,55 @@ MassProperties Simulation::getMassProperties(const std::string& part) const {
     const int i = m_impl->asmb.findPart(part);
     if (i < 0) throw UsageError("unknown part '" + part + "'");
     return m_impl->asmb.getModel().parts[i].mass;
+}
+
+RotorLoads Simulation::getRotorLoads(const std::string& rotor) const {
+    const auto& a = m_impl->asmb;
+    for (const auto& r : a.rotors) {
+        if (r.desc.name != rotor) continue;
+        if (!r.aero) throw UsageError("rotor '" + rotor + "' has no <aerodynamics>");
+        const State& s = m_impl->kinematics();
+        const RotorLoadsNow L = calcRotorAero(a, r, s, nullptr);
+        RotorLoads out;
+        const auto& ar = *r.aero;
+        const double omega = std::max(std::fabs(L.omega), 1e-9);
+        const double OR = omega * ar.radius;
+        const double norm = ar.air.density * ar.area * OR * OR;
+        out.thrust = L.thrust;
+        out.Hforce = L.Hforce;
+        out.Yforce = L.Yforce;
+        out.torque = L.torque;
+        out.power = L.torque * omega;
+        out.CT = L.thrust / norm;
+        out.CH = L.Hforce / norm;
+        out.CY = L.Yforce / norm;
+        out.CQ = L.torque / (norm * ar.radius);
+        out.CP = out.CQ;
+        out.mu = L.mu;
+        out.lambdaClimb = L.lambdaClimb;
+        out.lambda0 = L.lambda0;
+        out.lambdaS = L.lambdaS;
+        out.lambdaC = L.lambdaC;
+        out.omega = L.omega;
+        out.psiDownwind = L.psiDownwind;
+        for (int k = 0; k < ar.blades; ++k) {
+            double psi = 0;
+            out.tipFlap.push_back(calcTipFlap(a, r, s, k, &psi));
+            out.tipAzimuth.push_back(psi - L.psiDownwind);
+        }
+        // what the rotor puts on its mount: minus the hub mobilizer's reaction
+        a.system.realize(s, Stage::Acceleration);
+        Vector_<SpatialVec> reactions;
+        a.matter.calcMobilizerReactionForces(s, reactions);
+        const SpatialVec& rh = reactions[r.hub.mobod];
+        const Rotation R_GS = calcShaftFrame(a, ar, s).R();
+        const SimTK::Vec3 m = ~R_GS * (-rh[0]), f = ~R_GS * (-rh[1]);
+        out.hubRoll = m[0];
+        out.hubPitch = m[1];
+        out.hubForceZ = f[2];
+        return out;
+    }
+    throw UsageError("unknown rotor '" + rotor + "'");
 }
 
 double Simulation::calcTotalEnergy() const {

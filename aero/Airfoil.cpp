@@ -1,0 +1,75 @@
+#include "aero/Airfoil.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace rotorsim::aero {
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+
+// index i with x[i] <= v <= x[i+1] (clamped) and the fraction
+void bracket(const std::vector<double>& x, double v, size_t& i, double& f) {
+    if (x.size() == 1 || v <= x.front()) { i = 0; f = 0; return; }
+    if (v >= x.back()) { i = x.size() - 2; f = 1; return; }
+    i = static_cast<size_t>(std::upper_bound(x.begin(), x.end(), v) - x.begin()) - 1;
+    f = (v - x[i]) / (x[i + 1] - x[i]);
+}
+} // namespace
+
+double wrapAngle(double a) {
+    a = std::fmod(a + kPi, 2 * kPi);
+    if (a < 0) a += 2 * kPi;
+    return a - kPi;
+}
+
+TableAirfoil::TableAirfoil(std::vector<double> alpha, std::vector<double> mach, std::vector<std::vector<double>> cl,
+                           std::vector<std::vector<double>> cd, std::vector<std::vector<double>> cm, std::string name)
+    : m_alpha(std::move(alpha)), m_mach(std::move(mach)), m_cl(std::move(cl)), m_cd(std::move(cd)), m_cm(std::move(cm)),
+      m_name(std::move(name)) {
+    if (m_alpha.size() < 2) throw std::invalid_argument("airfoil table needs at least two angles of attack");
+    if (m_mach.empty()) throw std::invalid_argument("airfoil table needs at least one Mach number");
+    for (size_t i = 1; i < m_alpha.size(); ++i)
+        if (!(m_alpha[i] > m_alpha[i - 1])) throw std::invalid_argument("angles of attack must increase");
+    for (size_t i = 1; i < m_mach.size(); ++i)
+        if (!(m_mach[i] > m_mach[i - 1])) throw std::invalid_argument("Mach numbers must increase");
+    constexpr double kEnds = 1e-9;
+    if (m_alpha.front() > -kPi + kEnds || m_alpha.back() < kPi - kEnds)
+        throw std::invalid_argument("angles of attack must span -180..180 deg (the table is wrapped around)");
+    for (auto* t : {&m_cl, &m_cd, &m_cm}) {
+        if (t->size() != m_mach.size()) throw std::invalid_argument("one coefficient column per Mach number needed");
+        for (auto& c : *t)
+            if (c.size() != m_alpha.size()) throw std::invalid_argument("one coefficient per angle of attack needed");
+    }
+}
+
+SectionCoefficients TableAirfoil::calc(double alpha, double mach) const {
+    size_t ia, im;
+    double fa, fm;
+    bracket(m_alpha, wrapAngle(alpha), ia, fa);
+    bracket(m_mach, mach, im, fm);
+    const size_t im1 = m_mach.size() > 1 ? im + 1 : im;
+    auto bil = [&](const std::vector<std::vector<double>>& t) {
+        const double lo = t[im][ia] + fa * (t[im][ia + 1] - t[im][ia]);
+        const double hi = t[im1][ia] + fa * (t[im1][ia + 1] - t[im1][ia]);
+        return lo + fm * (hi - lo);
+    };
+    return {bil(m_cl), bil(m_cd), bil(m_cm)};
+}
+
+SectionCoefficients LinearAirfoil::calc(double alphaIn, double) const {
+    const double a = wrapAngle(alphaIn);
+    const auto& p = m_p;
+    // attached range: |a0 (a - alpha0)| <= clMax, and not reversed flow
+    const double clLin = p.liftSlope * (a - p.alphaZeroLift);
+    if (std::fabs(a) < kPi / 2 && std::fabs(clLin) <= p.clMax) {
+        const double aa = std::fabs(a);
+        return {clLin, p.cd0 + p.cd1 * aa + p.cd2 * a * a, p.cm0};
+    }
+    // stalled or reversed: flat plate normal force
+    const double s = std::sin(a), c = std::cos(a);
+    return {p.flatPlateCd * s * c, p.cd0 + p.flatPlateCd * s * s, p.cm0};
+}
+
+} // namespace rotorsim::aero

@@ -1,0 +1,100 @@
+#include "aero/Inflow.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace rotorsim::aero {
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kMinMassFlow = 1e-4; // floor of V_T, V_m: keeps the equations regular at zero thrust
+} // namespace
+
+double solveMomentumInflow(double CTin, double mu, double lc) {
+    const double sgn = CTin < 0 ? -1.0 : 1.0;
+    const double CT = std::fabs(CTin);
+    if (CT == 0) return 0;
+    // mirrored problem for negative thrust: flow reverses
+    if (sgn < 0) lc = -lc;
+    auto g = [&](double li) { return li * std::sqrt(mu * mu + (lc + li) * (lc + li)) - CT / 2; };
+    // upper bound: g grows at least like li * |lc + li|
+    double hi = std::sqrt(CT / 2) + std::fabs(lc) + 1e-6;
+    while (g(hi) < 0) hi *= 2;
+    // the largest root: bisection on [lo, hi] where lo is found from above
+    double lo = hi;
+    const int scan = 400;
+    for (int k = scan; k >= 0; --k) {
+        const double x = hi * k / scan;
+        if (g(x) < 0) { lo = x; break; }
+        hi = x;
+    }
+    // now g(lo) < 0 <= g(hi)
+    for (int it = 0; it < 100 && hi - lo > 1e-15 * std::max(1.0, hi); ++it) {
+        const double m = 0.5 * (lo + hi);
+        (g(m) < 0 ? lo : hi) = m;
+    }
+    return sgn * 0.5 * (lo + hi);
+}
+
+MassFlow calcMassFlow(double mu, double lc, double l0) {
+    const double lam = lc + l0;
+    MassFlow m;
+    m.VT = std::max(kMinMassFlow, std::sqrt(mu * mu + lam * lam));
+    m.Vm = std::max(kMinMassFlow, (mu * mu + lam * (lam + l0)) / m.VT);
+    m.chi = std::atan2(mu, std::fabs(lam));
+    return m;
+}
+
+std::array<double, 3> calcPittPetersRates(const std::array<double, 3>& lam, double CT, double CS, double CC, double mu,
+                                          double lc) {
+    const MassFlow mf = calcMassFlow(mu, lc, lam[0]);
+    const double X = std::tan(mf.chi / 2), c = std::cos(mf.chi);
+    const double a = 15 * kPi * X / 64;
+    // L = [[1/2, 0, a], [0, b, 0], [a, 0, d]]; its inverse, block by block
+    const double b = 4 / (1 + c), d = 4 * c / (1 + c);
+    const double det = 0.5 * d - a * a;
+    const double i00 = d / det, i02 = -a / det, i22 = 0.5 / det, i11 = 1 / b;
+    // V L^-1 lam, V = diag(V_T, V_m, V_m) applied after L^-1
+    const double r0 = mf.VT * (i00 * lam[0] + i02 * lam[2]);
+    const double r1 = mf.Vm * (i11 * lam[1]);
+    const double r2 = mf.Vm * (i02 * lam[0] + i22 * lam[2]);
+    const double m0 = 8 / (3 * kPi), m1 = 16 / (45 * kPi);
+    return {(CT - r0) / m0, (CS - r1) / m1, (CC - r2) / m1};
+}
+
+double calcManglerSquireHover(double r) {
+    if (r <= 0 || r >= 1) return 0;
+    return 3.75 * r * r * std::sqrt(1 - r * r);
+}
+
+double calcManglerSquireRatio(double r, double psi, double alpha, int terms) {
+    if (r >= 1) return 0;
+    r = std::max(r, 0.0);
+    const double nu = std::sqrt(1 - r * r);
+    const double s = std::sin(std::clamp(alpha, -kPi / 2, kPi / 2));
+    const double K = (1 - s) / (1 + s);
+    double f = 0.5 * (15.0 / 8.0) * nu * (1 - nu * nu);
+    for (int n = 1; n <= terms; ++n) {
+        double cn = 0;
+        if (n == 1) cn = -(15 * kPi / 256) * (5 - 9 * nu * nu) * std::sqrt(K);
+        else if (n == 3) cn = (45 * kPi / 256) * (1 - nu * nu) * std::pow(K, 1.5);
+        else if (n % 2 == 0) {
+            const double nn = double(n) * n;
+            const double sign = (n / 2) % 2 == 1 ? 1.0 : -1.0; // (-1)^(n/2 + 1)
+            cn = sign * (15.0 / 8.0) *
+                 ((nu + n) / (nn - 1) * (9 * nu * nu + nn - 6) / (nn - 9) + 3 * nu / (nn - 9)) *
+                 std::pow((1 - nu) / (1 + nu), n / 2.0) * std::pow(K, n / 2.0);
+        }
+        f -= cn * std::cos(n * psi);
+    }
+    return 4 * f;
+}
+
+double calcPrandtlTipLoss(int blades, double r, double phi) {
+    if (phi <= 1e-9 || r <= 0) return 1.0;
+    if (r >= 1) return 0.0;
+    const double f = blades * (1 - r) / (2 * r * phi);
+    return (2 / kPi) * std::acos(std::exp(-f));
+}
+
+} // namespace rotorsim::aero

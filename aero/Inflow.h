@@ -1,0 +1,62 @@
+// Rotor inflow models. Plain C++. Nondimensional: velocities over Omega R,
+// time over 1/Omega, r over R, azimuth psi zero downstream (over the tail),
+// increasing in the direction of rotation. Inflow lambda is positive down
+// through the disc (from above).
+#pragma once
+#include <array>
+
+namespace rotorsim::aero {
+
+/// Momentum theory (Glauert in edgewise flow): the induced inflow lambda_i
+/// that satisfies lambda_i sqrt(mu^2 + (lambda_c + lambda_i)^2) = CT / 2,
+/// with mu the in-plane and lambda_c the normal free-stream component (climb
+/// positive). The left side is continuous and grows without bound, so a root
+/// always exists (no blow-up in descent); where several exist (vortex-ring
+/// region) the largest, continuous with the hover branch, is returned.
+/// Negative CT gives the mirrored solution.  [Glauert 1926; Johnson, Helicopter Theory, 4.1]
+double solveMomentumInflow(double CT, double mu, double lambdaClimb);
+
+/// Mass-flow parameters of Pitt-Peters: V_T = sqrt(mu^2 + lambda^2) and
+/// V_m = (mu^2 + lambda (lambda + lambda_i)) / V_T with lambda = lambda_c + lambda_i,
+/// floored to keep the equations regular at zero thrust.
+struct MassFlow {
+    double VT, Vm, chi; ///< chi: wake skew angle [rad], 0 in hover
+};
+MassFlow calcMassFlow(double mu, double lambdaClimb, double lambda0);
+
+/// Pitt-Peters 3-state dynamic inflow [Pitt & Peters 1981; Peters & HaQuang 1988]:
+///   M dlam/dtau + V L^-1 lam = (CT, CS, CC),  lam = (lambda_0, lambda_s, lambda_c),
+///   lambda_i(r, psi) = lambda_0 + lambda_s r sin psi + lambda_c r cos psi,
+///   M = diag(8/(3 pi), 16/(45 pi), 16/(45 pi)),
+///   L = [[1/2, 0, 15 pi X / 64], [0, 4/(1 + cos chi), 0], [15 pi X / 64, 0, 4 cos chi/(1 + cos chi)]],
+///   X = tan(chi / 2), V = diag(V_T, V_m, V_m),
+/// CS = sum dT r sin psi / (rho A (Omega R)^2 R), CC the same with cos psi: the
+/// first-harmonic thrust moments (more thrust at psi -> more inflow there).
+/// Returns dlam/dtau.
+std::array<double, 3> calcPittPetersRates(const std::array<double, 3>& lam, double CT, double CS, double CC, double mu,
+                                          double lambdaClimb);
+/// Apparent-mass term of the mean inflow, 8 / (3 pi).
+constexpr double kPittPetersM0 = 8.0 / (3.0 * 3.14159265358979323846);
+
+/// Mangler-Squire induced-inflow distribution (Type III loading, thrust per
+/// unit area ~ r^2 sqrt(1 - r^2)) as a ratio to the mean inflow:
+///   f(r, psi) = 4 [ c0/2 - sum_{n=1..N} c_n(r, alpha) cos(n psi) ],  nu = sqrt(1 - r^2),
+///   c0 = (15/8) nu (1 - nu^2),
+///   c1 = -(15 pi / 256) (5 - 9 nu^2) K^(1/2),
+///   c3 =  (45 pi / 256) (1 - nu^2) K^(3/2),
+///   c_n (n even) = (-1)^(n/2 + 1) (15/8) [ (nu + n)/(n^2 - 1) (9 nu^2 + n^2 - 6)/(n^2 - 9)
+///                   + 3 nu / (n^2 - 9) ] ((1 - nu)/(1 + nu))^(n/2) K^(n/2),
+///   c_n (odd n >= 5) = 0,  K = (1 - sin alpha)/(1 + sin alpha),
+/// alpha the disc angle of attack of the resultant flow (90 deg in hover, where
+/// every harmonic vanishes). Form as collected in Chen, NASA TM-102219 (1990),
+/// after Mangler & Squire, ARC R&M 2642 (1950). The factor 4 makes the disc
+/// mean of f exactly 1 (the mean of c0/2 over the disc is 1/4).
+double calcManglerSquireRatio(double r, double psi, double alphaDisc, int terms);
+/// The hover (alpha = 90 deg) shape: f(r) = (15/4) r^2 sqrt(1 - r^2).
+double calcManglerSquireHover(double r);
+
+/// Prandtl tip-loss factor F = (2/pi) acos(exp(-N (1 - r) / (2 r phi))),
+/// phi the inflow angle at the section [rad]; 1 where phi <= 0.
+double calcPrandtlTipLoss(int blades, double r, double phi);
+
+} // namespace rotorsim::aero

@@ -1,0 +1,47 @@
+// rotorsim public API: an isolated-rotor test stand. Plain C++.
+//
+// The named rotor is taken off its aircraft and mounted on a fixed stand
+// (wind-tunnel style): shaft vertical, tilted aft by the shaft angle, the hub
+// driven at constant speed, the air moving aft at the tunnel speed. It runs
+// until the blade motion repeats from one revolution to the next, then reports
+// revolution-averaged coefficients (definitions in docs/aerodynamics.md).
+#pragma once
+#include "rotorsim/Model.h"
+
+#include <string>
+
+namespace rotorsim {
+
+struct RotorTestOptions {
+    std::string rotor;            ///< "" = the model's first rotor with aerodynamics
+    double collective = 0;        ///< theta0 [rad]
+    double cyclicSine = 0;        ///< theta1s [rad]
+    double cyclicCosine = 0;      ///< theta1c [rad]
+    double rotorSpeed = -1;       ///< [rad/s]; < 0: the rotor's rated speed
+    double windSpeed = 0;         ///< tunnel speed [m/s]
+    double shaftAngle = 0;        ///< shaft angle of attack, aft tilt positive [rad]
+    int inflow = -1;              ///< an InflowModel to use instead of the model's; -1 keeps it
+    bool gravity = false;         ///< apply the model's gravity to the blades
+    double dt = 0;                ///< 0: the model's step, at most 2 deg of azimuth
+    int maxRevolutions = 120;
+    double tolerance = 1e-4;      ///< relative change of CT, and [rad] change of flapping, between revolutions
+};
+
+struct RotorTestResult {
+    double CT = 0, CQ = 0, CP = 0, CH = 0, CY = 0;
+    double hubRoll = 0, hubPitch = 0;   ///< revolution-averaged moments on the stand, shaft axes [N m]
+    double CMx = 0, CMy = 0;            ///< the same over rho A (Omega R)^2 R
+    double beta0 = 0, beta1c = 0, beta1s = 0; ///< tip flapping: beta = beta0 + beta1c cos psi + beta1s sin psi [rad], psi from downwind
+    double lambdaInduced = 0;           ///< mean induced inflow ratio
+    double lambdaTotal = 0;             ///< climb + induced
+    double mu = 0;
+    double figureOfMerit = 0;           ///< CT^1.5 / (sqrt(2) CP)
+    double thrust = 0, torque = 0, power = 0; ///< [N], [N m], [W]
+    int revolutions = 0;
+    bool converged = false;
+};
+
+/// Throws ModelError / UsageError on a model without an aerodynamic rotor.
+RotorTestResult runRotorTest(const ModelDesc& model, const RotorTestOptions& opts);
+
+} // namespace rotorsim

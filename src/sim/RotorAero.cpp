@@ -1,0 +1,324 @@
+#include "sim/RotorAero.h"
+
+#include "aero/BladeElement.h"
+#include "aero/Inflow.h"
+#include "rotorsim/Error.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace rotorsim {
+
+using namespace SimTK;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+SimTK::Vec3 toVec(const rotorsim::Vec3& v) { return SimTK::Vec3(v.x, v.y, v.z); }
+Rotation xyz(const rotorsim::Vec3& a) { return Rotation(BodyRotationSequence, a.x, XAxis, a.y, YAxis, a.z, ZAxis); }
+
+std::unique_ptr<aero::Airfoil> makeAirfoil(const AirfoilDesc& d, const RotorDesc& r) {
+    if (!d.table) {
+        aero::LinearAirfoilParams p;
+        p.liftSlope = d.liftSlope;
+        p.alphaZeroLift = d.alphaZeroLift;
+        p.clMax = d.clMax;
+        p.cd0 = d.cd0;
+        p.cd1 = d.cd1;
+        p.cd2 = d.cd2;
+        p.cm0 = d.cm0;
+        p.flatPlateCd = d.flatPlateCd;
+        return std::make_unique<aero::LinearAirfoil>(p);
+    }
+    try {
+        return std::make_unique<aero::TableAirfoil>(d.alpha, d.mach, d.cl, d.cd, d.cm, d.name);
+    } catch (const std::invalid_argument& e) {
+        throw ModelError(r.sourceFile, r.sourceLine, "airfoil", "airfoil '" + d.name + "': " + e.what());
+    }
+}
+
+// Station radii and widths (fractions of R).
+void stationLayout(const RotorAeroDesc& d, std::vector<double>& r, std::vector<double>& w) {
+    const double r0 = d.rootCutout;
+    const int n = d.stations;
+    r.clear();
+    w.clear();
+    if (d.distribution == StationDistribution::Uniform) {
+        const double h = (1 - r0) / n;
+        for (int i = 0; i < n; ++i) {
+            r.push_back(r0 + (i + 0.5) * h);
+            w.push_back(h);
+        }
+        return;
+    }
+    // equal annulus areas inboard, a separately sized tip element [seed 001]
+    const double re = 1 - d.tipWidth;
+    double a = r0;
+    for (int i = 1; i < n; ++i) {
+        const double b = std::sqrt(r0 * r0 + i * (re * re - r0 * r0) / (n - 1));
+        r.push_back(std::sqrt(0.5 * (a * a + b * b)));
+        w.push_back(b - a);
+        a = b;
+    }
+    r.push_back(std::sqrt(0.5 * (re * re + 1)));
+    w.push_back(1 - re);
+}
+
+class RotorAeroForce : public Force::Custom::Implementation {
+public:
+    RotorAeroForce(const Assembly* a, const RotorRuntime* r) : m_a(a), m_r(r) {}
+    void calcForce(const State& s, Vector_<SpatialVec>& bodyForces, Vector_<SimTK::Vec3>&, Vector&) const override {
+        m_r->aero->last = calcRotorAero(*m_a, *m_r, s, &bodyForces);
+    }
+    Real calcPotentialEnergy(const State&) const override { return 0; }
+
+private:
+    const Assembly* m_a;
+    const RotorRuntime* m_r;
+};
+
+/// Owns the inflow states of every aerodynamic rotor and integrates them:
+/// d(lambda)/dt = Omega * d(lambda)/d(tau) from the Pitt-Peters equations
+/// (their mean row alone for the uniform and Mangler-Squire models).
+class InflowGuts : public Subsystem::Guts {
+public:
+    explicit InflowGuts(const Assembly* a) : Subsystem::Guts("rotorsim inflow", "1"), m_a(a) {}
+    Subsystem::Guts* cloneImpl() const override { return new InflowGuts(*this); }
+    int realizeSubsystemTopologyImpl(State& s) const override {
+        int n = 0;
+        for (const auto& r : m_a->rotors)
+            if (r.aero) n += r.aero->nStates;
+        allocateZ(s, Vector(n, 0.0));
+        return 0;
+    }
+    int realizeSubsystemAccelerationImpl(const State& s) const override {
+        Vector& zdot = updZDot(s);
+        const Vector& z = getZ(s);
+        for (const auto& r : m_a->rotors) {
+            if (!r.aero || r.aero->nStates == 0) continue;
+            const auto& ar = *r.aero;
+            const RotorLoadsNow& L = ar.last;
+            const double omega = std::max(std::fabs(L.omega), 1e-3);
+            if (ar.nStates == 1) {
+                // mean row alone: M0 dlambda/dtau = CT - 2 V_T lambda0 (steady: momentum / Glauert)
+                const double l0 = z[ar.zStart];
+                const aero::MassFlow mf = aero::calcMassFlow(L.mu, L.lambdaClimb, l0);
+                zdot[ar.zStart] = omega * (L.CT - 2 * mf.VT * l0) / aero::kPittPetersM0;
+                continue;
+            }
+            const std::array<double, 3> lam{z[ar.zStart], z[ar.zStart + 1], z[ar.zStart + 2]};
+            const auto rates = aero::calcPittPetersRates(lam, L.CT, L.CS, L.CC, L.mu, L.lambdaClimb);
+            for (int k = 0; k < 3; ++k) zdot[ar.zStart + k] = omega * rates[k];
+        }
+        return 0;
+    }
+
+private:
+    const Assembly* m_a;
+};
+
+class InflowSubsystem : public Subsystem {
+public:
+    InflowSubsystem(MultibodySystem& sys, const Assembly* a) {
+        adoptSubsystemGuts(new InflowGuts(a));
+        sys.adoptSubsystem(*this);
+    }
+};
+
+} // namespace
+
+Transform calcShaftFrame(const Assembly& a, const RotorAeroRuntime& ar, const State& s) {
+    const auto& parent = a.matter.getMobilizedBody(ar.hubParent);
+    return parent.getBodyTransform(s) * ar.X_PJ;
+}
+
+void addRotorAerodynamics(Assembly& a) {
+    const auto& model = a.getModel();
+    int zCount = 0;
+    for (auto& rt : a.rotors) {
+        const RotorDesc& rd = rt.desc;
+        if (!rd.aero.enabled) continue;
+        auto ar = std::make_shared<RotorAeroRuntime>();
+        ar->desc = rd.aero;
+        ar->radius = rd.radius;
+        ar->area = kPi * rd.radius * rd.radius;
+        ar->ratedSpeed = rd.speed;
+        ar->blades = rd.bladeCount;
+        ar->direction = rd.direction;
+        ar->air = aero::calcIsa(model.atmosphere.altitude, model.atmosphere.temperatureOffset);
+        ar->wind = toVec(model.atmosphere.wind);
+        for (const auto& af : rd.aero.airfoils) ar->airfoils.push_back(makeAirfoil(af, rd));
+        const int hubIdx = a.findPart(rd.hubPart);
+        const auto& hubDesc = model.parts[hubIdx];
+        const int parentIdx = a.findPart(hubDesc.parent);
+        ar->hubParent = a.parts[parentIdx].mobod;
+        ar->X_PJ = Transform(xyz(hubDesc.joint.orientation), toVec(hubDesc.joint.location));
+
+        // the bodies of each blade, with the radius of their frame origin
+        struct BladeBody { double r0; BuiltPart bp; };
+        std::vector<std::vector<BladeBody>> bodies(rd.bladeCount);
+        for (size_t i = 0; i < model.parts.size(); ++i) {
+            const auto& p = model.parts[i];
+            if (p.rotor != rd.name || p.blade < 0 || p.blade >= rd.bladeCount) continue;
+            if (!a.parts[i].ownsBody || p.mass.mass <= 0) continue;
+            Transform X_HP;
+            if (!a.calcX_AncestorPart(hubIdx, static_cast<int>(i), X_HP)) continue;
+            const SimTK::Vec3 pH = X_HP.p();
+            bodies[p.blade].push_back({std::sqrt(pH[0] * pH[0] + pH[1] * pH[1]), a.parts[i]});
+        }
+        std::vector<double> rs, ws;
+        stationLayout(rd.aero, rs, ws);
+        auto airfoilAt = [&](double rr) -> const aero::Airfoil* {
+            for (const auto& sp : rd.aero.spans)
+                if (rr >= sp.from - 1e-12 && rr <= sp.to + 1e-12)
+                    for (size_t k = 0; k < rd.aero.airfoils.size(); ++k)
+                        if (rd.aero.airfoils[k].name == sp.airfoil) return ar->airfoils[k].get();
+            return nullptr;
+        };
+        for (int k = 0; k < rd.bladeCount; ++k) {
+            auto& bb = bodies[k];
+            if (bb.empty())
+                throw ModelError(rd.sourceFile, rd.sourceLine, "aerodynamics",
+                                 "rotor '" + rd.name + "' blade " + std::to_string(k) + " has no part with mass to carry its blade elements");
+            std::sort(bb.begin(), bb.end(), [](const BladeBody& x, const BladeBody& y) { return x.r0 < y.r0; });
+            for (size_t i = 0; i < rs.size(); ++i) {
+                const double r = rs[i] * rd.radius;
+                const BladeBody* owner = &bb.front();
+                for (const auto& b : bb)
+                    if (b.r0 <= r + 1e-12) owner = &b;
+                AeroStation st;
+                st.body = owner->bp;
+                st.p_BS = SimTK::Vec3(r - owner->r0, 0, 0);
+                st.r = r;
+                st.dr = ws[i] * rd.radius;
+                st.chord = rd.aero.chord.eval(rs[i]);
+                st.twist = rd.aero.twist.eval(rs[i]);
+                st.airfoil = airfoilAt(rs[i]);
+                st.blade = k;
+                if (!st.airfoil)
+                    throw ModelError(rd.sourceFile, rd.sourceLine, "aerodynamics", "no airfoil at r/R = " + std::to_string(rs[i]));
+                ar->stations.push_back(st);
+            }
+            ar->tips.push_back({bb.back().bp, SimTK::Vec3(rd.radius - bb.back().r0, 0, 0)});
+        }
+        ar->nStates = rd.aero.inflow == InflowModel::None ? 0 : rd.aero.inflow == InflowModel::PittPeters ? 3 : 1;
+        ar->zStart = zCount;
+        zCount += ar->nStates;
+        const char* zn[] = {".lambda0", ".lambda_s", ".lambda_c"};
+        for (int k = 0; k < ar->nStates; ++k) a.zNames.push_back(rd.name + zn[k]);
+        rt.aero = ar;
+        Force::Custom(a.forces, new RotorAeroForce(&a, &rt));
+    }
+    if (zCount > 0) {
+        InflowSubsystem sub(a.system, &a);
+        a.inflowSubsystem = sub.getMySubsystemIndex();
+    }
+}
+
+RotorLoadsNow calcRotorAero(const Assembly& a, const RotorRuntime& rt, const State& s, Vector_<SpatialVec>* bodyForces) {
+    const RotorAeroRuntime& ar = *rt.aero;
+    const auto& matter = a.matter;
+    RotorLoadsNow L;
+    const Transform X_GS = calcShaftFrame(a, ar, s);
+    const Rotation& R_GS = X_GS.R();
+    const SimTK::Vec3 zS = R_GS.z();
+    const int dir = ar.direction;
+    const double omegaNow = rt.hub.getU(matter, s);
+    const double omega = std::fabs(omegaNow) > 1e-6 ? std::fabs(omegaNow) : std::max(ar.ratedSpeed, 1e-6);
+    const double OR = omega * ar.radius;
+    L.omega = omegaNow;
+
+    // free stream at the hub, in shaft axes
+    const auto& parent = matter.getMobilizedBody(ar.hubParent);
+    const SimTK::Vec3 vHub = parent.findStationVelocityInGround(s, ar.X_PJ.p());
+    const SimTK::Vec3 vAirS = ~R_GS * (ar.wind - vHub); // air relative to the hub
+    L.mu = std::sqrt(vAirS[0] * vAirS[0] + vAirS[1] * vAirS[1]) / OR;
+    L.lambdaClimb = -vAirS[2] / OR;
+    L.psiDownwind = L.mu > 1e-9 ? std::atan2(dir * vAirS[1], vAirS[0]) : 0.0;
+
+    // inflow states
+    double lam0 = 0, lamS = 0, lamC = 0;
+    if (ar.nStates > 0) {
+        const Vector& z = s.getZ(a.inflowSubsystem);
+        lam0 = z[ar.zStart];
+        if (ar.nStates == 3) { lamS = z[ar.zStart + 1]; lamC = z[ar.zStart + 2]; }
+    }
+    L.lambda0 = lam0;
+    L.lambdaS = lamS;
+    L.lambdaC = lamC;
+    const double alphaDisc = std::atan2(L.lambdaClimb + lam0, L.mu); // 90 deg in hover
+    const int msTerms = ar.desc.manglerSquireTerms;
+    const double rho = ar.air.density;
+    const double norm = rho * ar.area * OR * OR;
+    const SimTK::Vec3 pHub = X_GS.p();
+
+    SimTK::Vec3 F_S(0), M_S(0);
+    double CS = 0, CC = 0;
+    for (const AeroStation& st : ar.stations) {
+        const auto& mb = matter.getMobilizedBody(st.body.mobod);
+        const Transform& X_GB = mb.getBodyTransform(s);
+        const SimTK::Vec3 pG = X_GB * st.p_BS;
+        const SimTK::Vec3 vG = mb.findStationVelocityInGround(s, st.p_BS);
+        const SimTK::Vec3 pS = ~R_GS * (pG - pHub);
+        const double rbar = std::sqrt(pS[0] * pS[0] + pS[1] * pS[1]) / ar.radius;
+        const double psi = std::atan2(dir * pS[1], pS[0]);
+        const double psiW = psi - L.psiDownwind; // azimuth from downwind
+        double lambdaI = 0;
+        switch (ar.desc.inflow) {
+        case InflowModel::None: break;
+        case InflowModel::Uniform: lambdaI = lam0; break;
+        case InflowModel::ManglerSquire: lambdaI = lam0 * aero::calcManglerSquireRatio(rbar, psiW, alphaDisc, msTerms); break;
+        case InflowModel::PittPeters: lambdaI = lam0 + rbar * (lamS * std::sin(psiW) + lamC * std::cos(psiW)); break;
+        }
+        const SimTK::Vec3 airG = ar.wind - lambdaI * OR * zS;
+        const SimTK::Vec3 wB = ~X_GB.R() * (airG - vG);
+        // body axes: x radial, z up the shaft, leading edge along dir * y
+        const double UT = -dir * wB[1];
+        const double UP = -wB[2];
+        aero::SectionInput in;
+        in.UT = UT;
+        in.UP = UP;
+        in.chord = st.chord;
+        in.twist = st.twist;
+        in.density = rho;
+        in.soundSpeed = ar.air.speedOfSound;
+        in.airfoil = st.airfoil;
+        const double rR = st.r / ar.radius;
+        switch (ar.desc.tipLoss) {
+        case TipLossModel::None: break;
+        case TipLossModel::Factor: in.liftFactor = rR > ar.desc.tipLossFactor ? 0.0 : 1.0; break;
+        case TipLossModel::Prandtl: in.liftFactor = aero::calcPrandtlTipLoss(ar.blades, rR, std::atan2(UP, std::fabs(UT))); break;
+        }
+        const aero::SectionLoads sl = aero::calcSectionLoads(in);
+        const SimTK::Vec3 FB(0, dir * sl.fLE * st.dr, sl.fZ * st.dr);
+        const SimTK::Vec3 MB(dir * sl.mPitch * st.dr, 0, 0);
+        const SimTK::Vec3 FG = X_GB.R() * FB;
+        const SimTK::Vec3 MG = X_GB.R() * MB;
+        if (bodyForces) {
+            mb.applyForceToBodyPoint(s, st.p_BS, FG, *bodyForces);
+            mb.applyBodyTorque(s, MG, *bodyForces);
+        }
+        const SimTK::Vec3 FS = ~R_GS * FG;
+        F_S += FS;
+        M_S += cross(pS, FS) + ~R_GS * MG;
+        const double dT = FS[2];
+        CS += dT * rbar * std::sin(psiW);
+        CC += dT * rbar * std::cos(psiW);
+    }
+    L.thrust = F_S[2];
+    // H rearward (downwind) and Y towards the advancing side, in the wind's frame
+    const double c = std::cos(L.psiDownwind), sn = std::sin(L.psiDownwind);
+    const double fx = F_S[0], fy = dir * F_S[1];
+    L.Hforce = c * fx + sn * fy;
+    L.Yforce = -sn * fx + c * fy;
+    L.torque = -dir * M_S[2];
+    L.Mx = M_S[0];
+    L.My = M_S[1];
+    L.CT = L.thrust / norm;
+    L.CS = CS / norm;
+    L.CC = CC / norm;
+    return L;
+}
+
+} // namespace rotorsim

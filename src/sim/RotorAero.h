@@ -1,0 +1,63 @@
+// Blade-element rotor aerodynamics on the Simbody tree: one Force::Custom per
+// rotor computes every station of every blade in one pass from the State and
+// applies the loads to the segment bodies; a custom subsystem owns the inflow
+// states (continuous Z variables). Private header (Simbody).
+#pragma once
+#include "aero/Airfoil.h"
+#include "aero/Atmosphere.h"
+#include "sim/Assembly.h"
+
+#include <memory>
+#include <vector>
+
+namespace rotorsim {
+
+struct AeroStation {
+    BuiltPart body;        ///< the segment body carrying the station
+    SimTK::Vec3 p_BS;      ///< station point in that body's frame [m]
+    double r = 0, dr = 0;  ///< radius from the shaft and width [m]
+    double chord = 0, twist = 0;
+    const aero::Airfoil* airfoil = nullptr;
+    int blade = 0;
+};
+
+/// Revolution-independent loads of one rotor at one state, in shaft axes S
+/// (z up the shaft, x towards azimuth zero = aft, y = z x x).
+struct RotorLoadsNow {
+    double thrust = 0, Hforce = 0, Yforce = 0; ///< [N] thrust up the shaft; H along +x_S (aft); Y along the advancing side
+    double torque = 0;                         ///< aerodynamic torque the drive must supply [N m]
+    double Mx = 0, My = 0;                     ///< aerodynamic moments about the hub centre, shaft axes [N m]
+    double CT = 0, CS = 0, CC = 0;             ///< thrust and its first-harmonic moments (Pitt-Peters forcing)
+    double mu = 0, lambdaClimb = 0, omega = 0;
+    double psiDownwind = 0;                    ///< azimuth of the downwind direction [rad]
+    double lambda0 = 0, lambdaS = 0, lambdaC = 0;
+};
+
+struct RotorAeroRuntime {
+    RotorAeroDesc desc;
+    std::vector<std::unique_ptr<aero::Airfoil>> airfoils;
+    std::vector<AeroStation> stations;
+    std::vector<std::pair<BuiltPart, SimTK::Vec3>> tips; ///< per blade: body and tip point
+    SimTK::MobilizedBodyIndex hubParent;
+    SimTK::Transform X_PJ;        ///< hub joint frame J (= shaft frame S) in the hub's parent body
+    double radius = 0, area = 0, ratedSpeed = 0;
+    int blades = 0, direction = 1;
+    aero::AtmosphereState air{};
+    SimTK::Vec3 wind{0};          ///< [m/s] in ground
+    int zStart = 0, nStates = 0;  ///< this rotor's inflow states in the inflow subsystem
+    mutable RotorLoadsNow last;   ///< from the latest force evaluation (read by the inflow subsystem)
+};
+
+/// Build the stations and runtime of every aerodynamic rotor, add the force
+/// adapters and the inflow subsystem.
+void addRotorAerodynamics(Assembly& a);
+
+/// Loads at a state (realized through Velocity); applies them to
+/// bodyForces when given.
+RotorLoadsNow calcRotorAero(const Assembly& a, const RotorRuntime& r, const SimTK::State& s,
+                            SimTK::Vector_<SimTK::SpatialVec>* bodyForces);
+
+/// Shaft frame S in ground.
+SimTK::Transform calcShaftFrame(const Assembly& a, const RotorAeroRuntime& ar, const SimTK::State& s);
+
+} // namespace rotorsim

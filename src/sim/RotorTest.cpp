@@ -1,0 +1,137 @@
+// The isolated-rotor test stand, built on the public API only.
+#include "rotorsim/RotorTest.h"
+
+#include "rotorsim/Error.h"
+#include "rotorsim/Simulation.h"
+
+#include <cmath>
+#include <set>
+
+namespace rotorsim {
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+}
+
+RotorTestResult runRotorTest(const ModelDesc& model, const RotorTestOptions& o) {
+    const RotorDesc* rotor = nullptr;
+    for (const auto& r : model.rotors)
+        if ((o.rotor.empty() && r.aero.enabled) || r.name == o.rotor) { rotor = &r; break; }
+    if (!rotor) throw UsageError(o.rotor.empty() ? "the model has no rotor with <aerodynamics>" : "unknown rotor '" + o.rotor + "'");
+    if (!rotor->aero.enabled) throw UsageError("rotor '" + rotor->name + "' has no <aerodynamics>");
+
+    // the stand: the hub and everything outboard of it, on a fixed mount
+    ModelDesc stand;
+    stand.name = model.name + "_stand";
+    stand.sourceFile = model.sourceFile;
+    stand.settings = model.settings;
+    stand.settings.gravity = o.gravity ? model.settings.gravity : 0.0;
+    stand.atmosphere = model.atmosphere;
+    stand.atmosphere.wind = {-o.windSpeed, 0, 0}; // air moving aft past the stand
+    PartDesc mount;
+    mount.name = "test_stand";
+    mount.parent = "ground";
+    mount.joint.type = JointType::Ground;
+    mount.sourceFile = model.sourceFile;
+    stand.parts.push_back(mount);
+    std::set<std::string> keep{rotor->hubPart};
+    for (const auto& p : model.parts) // parents come first
+        if (keep.count(p.parent)) keep.insert(p.name);
+    for (const auto& p : model.parts) {
+        if (!keep.count(p.name)) continue;
+        PartDesc q = p;
+        if (p.name == rotor->hubPart) {
+            q.parent = mount.name;
+            q.joint.location = {};
+            q.joint.orientation = {0, kPi + o.shaftAngle, 0}; // z up the shaft, x aft, tilted aft
+            q.joint.axis = {0, 0, double(rotor->direction)};
+        }
+        stand.parts.push_back(q);
+    }
+    RotorDesc r = *rotor;
+    r.drive.mode = DriveMode::PrescribedSpeed;
+    r.speed = o.rotorSpeed > 0 ? o.rotorSpeed : rotor->speed;
+    r.controls = {o.collective, o.cyclicSine, o.cyclicCosine};
+    r.feathering = FeatheringMode::Constraint; // pitch exactly as commanded
+    if (o.inflow >= 0) r.aero.inflow = static_cast<InflowModel>(o.inflow);
+    stand.rotors.push_back(r);
+    for (auto& p : stand.parts)
+        if (p.name == rotor->hubPart) p.joint.initialRate = r.speed;
+    checkModel(stand);
+
+    SimulationOptions so;
+    const double revTime = 2 * kPi / r.speed;
+    // a whole number of steps per revolution, at most 2 deg of azimuth each
+    const double dtMax = std::min(o.dt > 0 ? o.dt : model.settings.dt, revTime / 180);
+    const int stepsPerRev = static_cast<int>(std::ceil(revTime / dtMax - 1e-9));
+    so.dt = revTime / stepsPerRev;
+    Simulation sim(stand, so);
+    RotorTestResult res, prev;
+    bool havePrev = false;
+    for (int rev = 1; rev <= o.maxRevolutions; ++rev) {
+        RotorTestResult acc;
+        double b0 = 0, bc = 0, bs = 0;
+        int nb = 0;
+        double hubRoll = 0, hubPitch = 0;
+        for (int k = 0; k < stepsPerRev; ++k) {
+            sim.step();
+            const RotorLoads L = sim.getRotorLoads(r.name);
+            acc.CT += L.CT;
+            acc.CQ += L.CQ;
+            acc.CH += L.CH;
+            acc.CY += L.CY;
+            acc.thrust += L.thrust;
+            acc.torque += L.torque;
+            acc.power += L.power;
+            acc.lambdaInduced += L.lambda0;
+            acc.lambdaTotal += L.lambdaClimb + L.lambda0;
+            acc.mu += L.mu;
+            hubRoll += L.hubRoll;
+            hubPitch += L.hubPitch;
+            for (size_t b = 0; b < L.tipFlap.size(); ++b) {
+                b0 += L.tipFlap[b];
+                bc += L.tipFlap[b] * std::cos(L.tipAzimuth[b]);
+                bs += L.tipFlap[b] * std::sin(L.tipAzimuth[b]);
+                ++nb;
+            }
+        }
+        const double n = stepsPerRev;
+        res = RotorTestResult{};
+        res.CT = acc.CT / n;
+        res.CQ = acc.CQ / n;
+        res.CP = res.CQ;
+        res.CH = acc.CH / n;
+        res.CY = acc.CY / n;
+        res.thrust = acc.thrust / n;
+        res.torque = acc.torque / n;
+        res.power = acc.power / n;
+        res.lambdaInduced = acc.lambdaInduced / n;
+        res.lambdaTotal = acc.lambdaTotal / n;
+        res.mu = acc.mu / n;
+        res.hubRoll = hubRoll / n;
+        res.hubPitch = hubPitch / n;
+        res.beta0 = b0 / nb;
+        res.beta1c = 2 * bc / nb;
+        res.beta1s = 2 * bs / nb;
+        res.figureOfMerit = res.CP > 0 && res.CT > 0 ? std::pow(res.CT, 1.5) / (std::sqrt(2.0) * res.CP) : 0;
+        // hub moments as coefficients, with the thrust coefficient's density
+        const double qA = res.CT != 0 ? res.thrust / res.CT : 0; // rho A (Omega R)^2
+        res.CMx = qA > 0 ? res.hubRoll / (qA * r.radius) : 0;
+        res.CMy = qA > 0 ? res.hubPitch / (qA * r.radius) : 0;
+        res.revolutions = rev;
+        if (havePrev && rev >= 4) {
+            const double dCT = std::fabs(res.CT - prev.CT);
+            const double dB = std::max({std::fabs(res.beta0 - prev.beta0), std::fabs(res.beta1c - prev.beta1c),
+                                        std::fabs(res.beta1s - prev.beta1s)});
+            if (dCT <= o.tolerance * std::max(std::fabs(res.CT), 1e-6) && dB <= o.tolerance) {
+                res.converged = true;
+                return res;
+            }
+        }
+        prev = res;
+        havePrev = true;
+    }
+    return res;
+}
+
+} // namespace rotorsim
