@@ -19,6 +19,7 @@ void bracket(const std::vector<double>& x, double v, size_t& i, double& f) {
 } // namespace
 
 double wrapAngle(double a) {
+    if (a >= -kPi && a < kPi) return a; // exact: table points must be reproduced bit for bit
     a = std::fmod(a + kPi, 2 * kPi);
     if (a < 0) a += 2 * kPi;
     return a - kPi;

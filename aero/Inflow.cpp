@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
+#include <vector>
 
 namespace rotorsim::aero {
 
@@ -14,26 +16,30 @@ double solveMomentumInflow(double CTin, double mu, double lc) {
     const double sgn = CTin < 0 ? -1.0 : 1.0;
     const double CT = std::fabs(CTin);
     if (CT == 0) return 0;
-    // mirrored problem for negative thrust: flow reverses
-    if (sgn < 0) lc = -lc;
+    if (sgn < 0) lc = -lc; // mirrored problem for negative thrust
+    const double lh = std::sqrt(CT / 2);
     auto g = [&](double li) { return li * std::sqrt(mu * mu + (lc + li) * (lc + li)) - CT / 2; };
-    // upper bound: g grows at least like li * |lc + li|
-    double hi = std::sqrt(CT / 2) + std::fabs(lc) + 1e-6;
+    double hi = lh + std::fabs(lc) + 1e-6;
     while (g(hi) < 0) hi *= 2;
-    // the largest root: bisection on [lo, hi] where lo is found from above
-    double lo = hi;
-    const int scan = 400;
-    for (int k = scan; k >= 0; --k) {
-        const double x = hi * k / scan;
-        if (g(x) < 0) { lo = x; break; }
-        hi = x;
+    // bracket every sign change of g on [0, hi]
+    const int scan = 2000;
+    std::vector<std::pair<double, double>> brackets;
+    double x0 = 0, g0 = g(0);
+    for (int k = 1; k <= scan; ++k) {
+        const double x1 = hi * k / scan, g1 = g(x1);
+        if ((g0 < 0) != (g1 < 0)) brackets.push_back({x0, x1});
+        x0 = x1;
+        g0 = g1;
     }
-    // now g(lo) < 0 <= g(hi)
-    for (int it = 0; it < 100 && hi - lo > 1e-15 * std::max(1.0, hi); ++it) {
-        const double m = 0.5 * (lo + hi);
-        (g(m) < 0 ? lo : hi) = m;
+    // normal working state (continuous with hover) unless descending faster than 2 v_h,
+    // where the windmill-brake branch (flow up through the disc) is the physical one
+    auto [lo, up] = lc >= -2 * lh ? brackets.back() : brackets.front();
+    const bool rising = g(lo) < 0;
+    for (int it = 0; it < 200 && up - lo > 1e-15 * std::max(1.0, up); ++it) {
+        const double m = 0.5 * (lo + up);
+        ((g(m) < 0) == rising ? lo : up) = m;
     }
-    return sgn * 0.5 * (lo + hi);
+    return sgn * 0.5 * (lo + up);
 }
 
 MassFlow calcMassFlow(double mu, double lc, double l0) {

@@ -11,8 +11,11 @@ namespace rotorsim::aero {
 /// that satisfies lambda_i sqrt(mu^2 + (lambda_c + lambda_i)^2) = CT / 2,
 /// with mu the in-plane and lambda_c the normal free-stream component (climb
 /// positive). The left side is continuous and grows without bound, so a root
-/// always exists (no blow-up in descent); where several exist (vortex-ring
-/// region) the largest, continuous with the hover branch, is returned.
+/// always exists (no blow-up in descent). Where several exist, the normal
+/// working state (the largest, continuous with hover) is returned for
+/// lambda_c >= -2 lambda_h, and the windmill-brake state (the smallest) in
+/// faster descent. Momentum theory itself is not valid inside the vortex ring
+/// state; a dedicated model is a separate component (SPEC 2).
 /// Negative CT gives the mirrored solution.  [Glauert 1926; Johnson, Helicopter Theory, 4.1]
 double solveMomentumInflow(double CT, double mu, double lambdaClimb);
 

@@ -15,6 +15,8 @@ set(ROTORSIM_TESTS
   test_atmosphere
   test_hinge_forces
   test_rotor_closed_form
+  test_inflow
+  test_airfoil
 )
 foreach(t ${ROTORSIM_TESTS})
   add_executable(${t} ${t}.cpp)

@@ -1,6 +1,7 @@
 // rotorsim command line. Uses only the public API.
 #include "rotorsim/Error.h"
 #include "rotorsim/Model.h"
+#include "rotorsim/RotorTest.h"
 #include "rotorsim/Simulation.h"
 
 #include <CLI/CLI.hpp>
@@ -78,6 +79,24 @@ int main(int argc, char** argv) {
     bench->add_option("--integrator", integrator, "rk4, rk3, see2 or rkmerson");
     bench->add_flag("--json", json, "print one JSON object");
 
+    auto* rotor = app.add_subcommand("rotor", "isolated rotor on a fixed test stand: run until periodic, report "
+                                              "revolution-averaged coefficients");
+    std::string rotorName, inflowKind;
+    double coll = 0, cycS = 0, cycC = 0, rpm = -1, speed = 0, shaft = 0;
+    bool gravityOn = false;
+    rotor->add_option("model", model, "model file (XML)")->required();
+    rotor->add_option("--rotor", rotorName, "rotor name (default: the first with <aerodynamics>)");
+    rotor->add_option("--collective-deg", coll, "collective pitch theta0 [deg]")->required();
+    rotor->add_option("--cyclic-s-deg", cycS, "theta1s [deg]");
+    rotor->add_option("--cyclic-c-deg", cycC, "theta1c [deg]");
+    rotor->add_option("--rpm", rpm, "rotor speed [rpm] (default: rated)");
+    rotor->add_option("--speed-ms", speed, "tunnel speed [m/s]");
+    rotor->add_option("--shaft-angle-deg", shaft, "shaft angle of attack, aft tilt positive [deg]");
+    rotor->add_option("--inflow", inflowKind, "none, uniform, mangler_squire or pitt_peters (default: the model's)");
+    rotor->add_option("--dt", dt, "step [s] (default: the model's, at most 2 deg of azimuth)");
+    rotor->add_flag("--gravity", gravityOn, "apply gravity to the blades");
+    rotor->add_flag("--json", json, "print one JSON object");
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -97,6 +116,47 @@ int main(int argc, char** argv) {
         opts.outputInterval = outInterval;
         if (!integrator.empty()) opts.integrator = static_cast<int>(rotorsim::integratorFromString(integrator));
 
+        if (rotor->parsed()) {
+            constexpr double kDeg = 3.14159265358979323846 / 180;
+            rotorsim::RotorTestOptions o;
+            o.rotor = rotorName;
+            o.collective = coll * kDeg;
+            o.cyclicSine = cycS * kDeg;
+            o.cyclicCosine = cycC * kDeg;
+            o.rotorSpeed = rpm > 0 ? rpm * 2 * 3.14159265358979323846 / 60 : -1;
+            o.windSpeed = speed;
+            o.shaftAngle = shaft * kDeg;
+            o.gravity = gravityOn;
+            o.dt = dt;
+            if (!inflowKind.empty()) {
+                if (inflowKind == "none") o.inflow = static_cast<int>(rotorsim::InflowModel::None);
+                else if (inflowKind == "uniform") o.inflow = static_cast<int>(rotorsim::InflowModel::Uniform);
+                else if (inflowKind == "mangler_squire") o.inflow = static_cast<int>(rotorsim::InflowModel::ManglerSquire);
+                else if (inflowKind == "pitt_peters") o.inflow = static_cast<int>(rotorsim::InflowModel::PittPeters);
+                else throw rotorsim::UsageError("--inflow '" + inflowKind + "': expected none, uniform, mangler_squire or pitt_peters");
+            }
+            const auto r = rotorsim::runRotorTest(desc, o);
+            const double d = 180 / 3.14159265358979323846;
+            if (json) {
+                nlohmann::json j = {{"model", desc.name}, {"converged", r.converged}, {"revolutions", r.revolutions},
+                                    {"CT", r.CT}, {"CQ", r.CQ}, {"CP", r.CP}, {"CH", r.CH}, {"CY", r.CY},
+                                    {"CMx", r.CMx}, {"CMy", r.CMy}, {"hub_roll_N_m", r.hubRoll}, {"hub_pitch_N_m", r.hubPitch},
+                                    {"beta0_deg", r.beta0 * d}, {"beta1c_deg", r.beta1c * d}, {"beta1s_deg", r.beta1s * d},
+                                    {"lambda_i", r.lambdaInduced}, {"lambda", r.lambdaTotal}, {"mu", r.mu},
+                                    {"figure_of_merit", r.figureOfMerit}, {"thrust_N", r.thrust}, {"torque_N_m", r.torque},
+                                    {"power_W", r.power}};
+                std::cout << j.dump() << "\n";
+            } else {
+                std::printf("rotor test stand, %s: %s after %d revolutions\n", desc.name.c_str(),
+                            r.converged ? "periodic" : "NOT periodic", r.revolutions);
+                std::printf("CT %.6f  CQ %.7f  CP %.7f  CH %.7f  CY %.7f\n", r.CT, r.CQ, r.CP, r.CH, r.CY);
+                std::printf("hub roll %.1f N m  hub pitch %.1f N m (shaft axes)\n", r.hubRoll, r.hubPitch);
+                std::printf("beta0 %.4f deg  beta1c %.4f deg  beta1s %.4f deg\n", r.beta0 * d, r.beta1c * d, r.beta1s * d);
+                std::printf("lambda_i %.6f  lambda %.6f  mu %.4f  FM %.4f\n", r.lambdaInduced, r.lambdaTotal, r.mu, r.figureOfMerit);
+                std::printf("thrust %.1f N  torque %.1f N m  power %.1f W\n", r.thrust, r.torque, r.power);
+            }
+            return r.converged ? 0 : 3;
+        }
         if (run->parsed()) {
             opts.csvPath = out.empty() ? desc.name + ".csv" : out;
             rotorsim::Simulation sim(desc, opts);

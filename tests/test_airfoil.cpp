@@ -1,0 +1,78 @@
+// Airfoil tables: interpolation reproduces table points exactly, is
+// continuous across Mach columns and across +/-180 deg; the equation form.
+#include "TestUtil.h"
+#include "aero/Airfoil.h"
+#include "rotorsim/Model.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+namespace {
+
+rotorsim::AirfoilDesc loadTable(const std::string& file) {
+    std::ostringstream x;
+    x << R"(<rotorsim name="a" version="1"><part name="f" parent="ground"><joint type="ground"/></part>
+      <rotor name="m" parent="f" blades="2" direction="ccw"><location value="0 0 0"/><radius value="5"/><speed value="30"/>
+        <hub><mass value="1"/><polar_inertia value="1"/></hub><hinge type="feather"><offset value="0.2"/></hinge>
+        <blade><mass value="10"/><first_moment value="24"/><inertia value="80"/><torsion_inertia value="0.1"/></blade>
+        <aerodynamics><airfoil name="x" file=")" << rt::sourcePath("models/" + file) << R"(" alpha_unit="deg"/><chord value="0.3"/></aerodynamics>
+      </rotor></rotorsim>)";
+    return rotorsim::loadModelFromString(x.str(), "a.xml").rotors[0].aero.airfoils[0];
+}
+
+rotorsim::aero::TableAirfoil make(const rotorsim::AirfoilDesc& d) {
+    return rotorsim::aero::TableAirfoil(d.alpha, d.mach, d.cl, d.cd, d.cm, d.name);
+}
+
+TEST(Airfoil, TablePointsReproducedExactly) {
+    for (const char* f : {"naca0012_tn3361.csv", "sc1095_cr166309.csv"}) {
+        const auto d = loadTable(f);
+        const auto t = make(d);
+        for (size_t m = 0; m < d.mach.size(); ++m)
+            for (size_t a = 0; a + 1 < d.alpha.size(); ++a) { // +180 wraps onto -180
+                const auto c = t.calc(d.alpha[a], d.mach[m]);
+                ASSERT_DOUBLE_EQ(c.cl, d.cl[m][a]) << f;
+                ASSERT_DOUBLE_EQ(c.cd, d.cd[m][a]) << f;
+                ASSERT_DOUBLE_EQ(c.cm, d.cm[m][a]) << f;
+            }
+    }
+}
+
+TEST(Airfoil, ContinuousAcrossMachColumnsAndAcross180) {
+    const auto d = loadTable("sc1095_cr166309.csv");
+    const auto t = make(d);
+    constexpr double kEps = 1e-9;
+    for (size_t m = 1; m + 1 < d.mach.size(); ++m)
+        for (double a : {-0.3, 0.05, 0.2}) {
+            const auto lo = t.calc(a, d.mach[m] - kEps), hi = t.calc(a, d.mach[m] + kEps);
+            EXPECT_NEAR(lo.cl, hi.cl, 1e-6);
+            EXPECT_NEAR(lo.cd, hi.cd, 1e-6);
+        }
+    for (const char* f : {"naca0012_tn3361.csv", "sc1095_cr166309.csv"}) {
+        const auto tf = make(loadTable(f));
+        const auto a = tf.calc(rt::kPi - kEps, 0.3), b = tf.calc(-rt::kPi + kEps, 0.3), c = tf.calc(rt::kPi + 0.01, 0.3),
+                   e = tf.calc(-rt::kPi + 0.01, 0.3);
+        EXPECT_NEAR(a.cl, b.cl, 1e-6) << f;
+        EXPECT_NEAR(a.cd, b.cd, 1e-6) << f;
+        EXPECT_DOUBLE_EQ(c.cl, e.cl) << f; // wrap-around
+    }
+    // Mach clamped beyond the last column, not extrapolated
+    EXPECT_DOUBLE_EQ(t.calc(0.1, 20.0).cl, t.calc(0.1, d.mach.back()).cl);
+}
+
+TEST(Airfoil, EquationForm) {
+    rotorsim::aero::LinearAirfoilParams p;
+    p.liftSlope = 5.7;
+    p.clMax = 1.2;
+    p.cd0 = 0.008;
+    p.cd2 = 0.3;
+    const rotorsim::aero::LinearAirfoil a(p);
+    EXPECT_NEAR(a.calc(0.1, 0.5).cl, 0.57, 1e-12);
+    EXPECT_NEAR(a.calc(0.1, 0.5).cd, 0.008 + 0.3 * 0.01, 1e-12);
+    EXPECT_LT(std::fabs(a.calc(0.5, 0).cl), 1.2); // stalled: flat plate
+    EXPECT_NEAR(a.calc(rt::kPi, 0).cl, 0, 1e-12);
+}
+
+} // namespace

@@ -1,0 +1,130 @@
+// Inflow models: Pitt-Peters steady hover against momentum theory and its
+// collective-step time constant against its own apparent-mass and mass-flow
+// terms; Mangler-Squire normalisation and hover shape; momentum solver in
+// climb, forward flight and descent.
+#include "TestUtil.h"
+#include "aero/Inflow.h"
+#include "rotorsim/Model.h"
+#include "rotorsim/RotorTest.h"
+#include "rotorsim/Simulation.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <sstream>
+
+namespace {
+
+constexpr double kMomentumTol = 0.005;   // issue: Pitt-Peters hover equals momentum theory (0.5 %, as for uniform)
+constexpr double kTimeConstantTol = 0.05; // issue: 5 %
+constexpr double kR = 5.0, kChord = 0.3, kOmega = 40.0, kA = 5.73;
+
+std::string hoverRotor(const char* inflow) {
+    std::ostringstream x;
+    x << R"(<rotorsim name="pp" version="1"><simulation><gravity value="0"/><dt value="0.0005"/></simulation>
+      <part name="f" parent="ground"><joint type="ground"/></part>
+      <rotor name="main" parent="f" blades="4" direction="ccw">
+        <location value="0 0 0"/><radius value=")" << kR << R"("/><speed value=")" << kOmega << R"("/>
+        <drive mode="prescribed"/><controls><theta0 value="8" unit="deg"/></controls>
+        <swashplate mode="constraint"/>
+        <hub><mass value="20"/><polar_inertia value="2"/></hub>
+        <hinge type="feather"><offset value="0"/></hinge>
+        <blade><mass value="30"/><first_moment value="75"/><inertia value="250"/><torsion_inertia value="0.5"/></blade>
+        <aerodynamics>
+          <airfoil name="lin" form="equation"><lift_slope value=")" << kA << R"("/><cd0 value="0.01"/></airfoil>
+          <chord value=")" << kChord << R"("/><stations count="40"/><inflow model=")" << inflow << R"("/>
+        </aerodynamics></rotor></rotorsim>)";
+    return x.str();
+}
+
+TEST(PittPeters, SteadyHoverEqualsMomentumTheory) {
+    auto m = rotorsim::loadModelFromString(hoverRotor("pitt_peters"), "pp.xml");
+    rotorsim::RotorTestOptions o;
+    o.collective = 8 * rt::kPi / 180;
+    o.tolerance = 1e-7;
+    const auto r = rotorsim::runRotorTest(m, o);
+    const double lm = std::sqrt(r.CT / 2);
+    std::printf("[ measured ] Pitt-Peters hover lambda0 %.6f vs sqrt(CT/2) %.6f (%+.4f %%)\n", r.lambdaInduced, lm,
+                100 * (r.lambdaInduced / lm - 1));
+    EXPECT_TRUE(r.converged);
+    EXPECT_NEAR(r.lambdaInduced / lm, 1, kMomentumTol);
+}
+
+// Linearised mean-inflow equation in hover (Omega-scaled time tau):
+//   M0 dl/dtau = CT(l) - 2 l^2  ->  tau_c = M0 / (4 l + sigma a / 4),  dCT/dl = -sigma a / 4
+// for linear lift, uniform inflow and no tip loss [Pitt & Peters 1981; Johnson, Helicopter Theory 2.6].
+TEST(PittPeters, CollectiveStepTimeConstant) {
+    auto m = rotorsim::loadModelFromString(hoverRotor("pitt_peters"), "pp.xml");
+    rotorsim::Simulation sim(m);
+    sim.advanceTo(3.0); // steady
+    const double l1 = sim.getChannel("main_lambda0");
+    sim.setControl("main.theta0", 8.5 * rt::kPi / 180);
+    const double t0 = sim.getTime();
+    std::vector<double> t, l;
+    while (sim.getTime() < t0 + 1.5) {
+        sim.step();
+        t.push_back(sim.getTime() - t0);
+        l.push_back(sim.getChannel("main_lambda0"));
+    }
+    const double l2 = l.back();
+    // time to 1 - 1/e of the change
+    double tc = 0;
+    for (size_t i = 1; i < l.size(); ++i) {
+        const double f0 = (l[i - 1] - l1) / (l2 - l1), f1 = (l[i] - l1) / (l2 - l1);
+        if (f0 < 1 - std::exp(-1.0) && f1 >= 1 - std::exp(-1.0)) {
+            tc = t[i - 1] + (t[i] - t[i - 1]) * (1 - std::exp(-1.0) - f0) / (f1 - f0);
+            break;
+        }
+    }
+    const double sigma = 4 * kChord / (rt::kPi * kR);
+    const double lm = 0.5 * (l1 + l2); // linearise about the middle of the step
+    const double expected = rt::kPi > 0 ? rotorsim::aero::kPittPetersM0 / (4 * lm + sigma * kA / 4) / kOmega : 0;
+    std::printf("[ measured ] Pitt-Peters collective step: time constant %.5f s vs %.5f s (%+.2f %%)\n", tc, expected,
+                100 * (tc / expected - 1));
+    EXPECT_NEAR(tc / expected, 1, kTimeConstantTol);
+}
+
+TEST(ManglerSquire, IntegratesToTheMeanAndReducesToHoverShape) {
+    constexpr int nr = 400, np = 360;
+    for (double alphaDeg : {90.0, 30.0, 10.0, 2.0}) {
+        for (int terms : {4, 8}) {
+            double sum = 0;
+            for (int i = 0; i < nr; ++i) {
+                const double r = (i + 0.5) / nr;
+                for (int j = 0; j < np; ++j) {
+                    const double psi = 2 * rt::kPi * j / np;
+                    sum += rotorsim::aero::calcManglerSquireRatio(r, psi, alphaDeg * rt::kPi / 180, terms) * 2 * r / nr / np;
+                }
+            }
+            EXPECT_NEAR(sum, 1.0, 1e-4) << "alpha " << alphaDeg << " terms " << terms;
+        }
+    }
+    for (double r : {0.1, 0.5, 0.77, 0.95})
+        for (double psi : {0.0, 1.0, 3.0})
+            EXPECT_NEAR(rotorsim::aero::calcManglerSquireRatio(r, psi, rt::kPi / 2, 4),
+                        3.75 * r * r * std::sqrt(1 - r * r), 1e-12);
+    // in edgewise flow the distribution is not axisymmetric: more inflow at the rear of the disc
+    EXPECT_GT(rotorsim::aero::calcManglerSquireRatio(0.9, 0.0, 0.05, 4),
+              rotorsim::aero::calcManglerSquireRatio(0.9, rt::kPi, 0.05, 4));
+}
+
+TEST(Momentum, ClimbForwardFlightAndDescent) {
+    using rotorsim::aero::solveMomentumInflow;
+    const double CT = 0.006, lh = std::sqrt(CT / 2);
+    EXPECT_NEAR(solveMomentumInflow(CT, 0, 0), lh, 1e-12);
+    // climb: lambda_i = -lc/2 + sqrt((lc/2)^2 + lh^2)
+    const double lc = 0.03;
+    EXPECT_NEAR(solveMomentumInflow(CT, 0, lc), -lc / 2 + std::sqrt(lc * lc / 4 + lh * lh), 1e-12);
+    // high-speed Glauert: lambda_i -> CT / (2 mu)
+    EXPECT_NEAR(solveMomentumInflow(CT, 0.3, 0) / (CT / 0.6), 1, 2e-3);
+    // windmill brake (lc < -2 lh): lambda_i = -lc/2 - sqrt((lc/2)^2 - lh^2)
+    const double ld = -3 * lh;
+    EXPECT_NEAR(solveMomentumInflow(CT, 0, ld), -ld / 2 - std::sqrt(ld * ld / 4 - lh * lh), 1e-10);
+    // vortex-ring band: finite, positive, no blow-up, for every descent rate
+    for (double k = 0; k <= 2.5; k += 0.05) {
+        const double li = solveMomentumInflow(CT, 0.0, -k * lh);
+        EXPECT_TRUE(std::isfinite(li) && li > 0) << k;
+    }
+}
+
+} // namespace
