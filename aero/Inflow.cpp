@@ -56,14 +56,16 @@ std::array<double, 3> calcPittPetersRates(const std::array<double, 3>& lam, doub
     const MassFlow mf = calcMassFlow(mu, lc, lam[0]);
     const double X = std::tan(mf.chi / 2), c = std::cos(mf.chi);
     const double a = 15 * kPi * X / 64;
-    // L = [[1/2, 0, a], [0, b, 0], [a, 0, d]]; its inverse, block by block
+    // In these variables (CC = first cosine moment of thrust, more thrust at the
+    // rear positive; Peters' pitching moment is -CC) the Pitt-Peters matrix is
+    // L = [[1/2, 0, -a], [0, b, 0], [a, 0, d]]; its inverse, block by block:
     const double b = 4 / (1 + c), d = 4 * c / (1 + c);
-    const double det = 0.5 * d - a * a;
-    const double i00 = d / det, i02 = -a / det, i22 = 0.5 / det, i11 = 1 / b;
+    const double det = 0.5 * d + a * a;
+    const double i00 = d / det, i02 = a / det, i20 = -a / det, i22 = 0.5 / det, i11 = 1 / b;
     // V L^-1 lam, V = diag(V_T, V_m, V_m) applied after L^-1
     const double r0 = mf.VT * (i00 * lam[0] + i02 * lam[2]);
     const double r1 = mf.Vm * (i11 * lam[1]);
-    const double r2 = mf.Vm * (i02 * lam[0] + i22 * lam[2]);
+    const double r2 = mf.Vm * (i20 * lam[0] + i22 * lam[2]);
     const double m0 = 8 / (3 * kPi), m1 = 16 / (45 * kPi);
     return {(CT - r0) / m0, (CS - r1) / m1, (CC - r2) / m1};
 }

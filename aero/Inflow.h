@@ -31,10 +31,11 @@ MassFlow calcMassFlow(double mu, double lambdaClimb, double lambda0);
 ///   M dlam/dtau + V L^-1 lam = (CT, CS, CC),  lam = (lambda_0, lambda_s, lambda_c),
 ///   lambda_i(r, psi) = lambda_0 + lambda_s r sin psi + lambda_c r cos psi,
 ///   M = diag(8/(3 pi), 16/(45 pi), 16/(45 pi)),
-///   L = [[1/2, 0, 15 pi X / 64], [0, 4/(1 + cos chi), 0], [15 pi X / 64, 0, 4 cos chi/(1 + cos chi)]],
+///   L = [[1/2, 0, -15 pi X / 64], [0, 4/(1 + cos chi), 0], [15 pi X / 64, 0, 4 cos chi/(1 + cos chi)]],
 ///   X = tan(chi / 2), V = diag(V_T, V_m, V_m),
 /// CS = sum dT r sin psi / (rho A (Omega R)^2 R), CC the same with cos psi: the
 /// first-harmonic thrust moments (more thrust at psi -> more inflow there).
+/// (Peters' roll and pitch moments are -CS and -CC: hence the signs of L.)
 /// Returns dlam/dtau.
 std::array<double, 3> calcPittPetersRates(const std::array<double, 3>& lam, double CT, double CS, double CC, double mu,
                                           double lambdaClimb);

@@ -4,6 +4,7 @@
 #include "TestUtil.h"
 #include "rotorsim/Error.h"
 #include "rotorsim/Model.h"
+#include "rotorsim/RotorTest.h"
 #include "rotorsim/Simulation.h"
 
 #include <gtest/gtest.h>
@@ -126,6 +127,35 @@ TEST(Assembly, MergedCoincidentHingesEqualPinChain) {
                     b.getNumBodies(), worst);
         EXPECT_LT(worst, 1e-8);
     }
+}
+
+// The same aerodynamic rotor built from the compact <rotor> and from an
+// explicit part tree gives the same loads on the test stand.
+TEST(ModelReader, CompactAndExplicitRotorGiveSameLoads) {
+    const double e = 0.25, m = 40, S = 40 * 2.4, I = 40 * 4.75 * 4.75 / 3 + 40 * 0.25 * 0.25, It = 1.2;
+    const std::string aero = R"(<aerodynamics><airfoil name="lin" form="equation"><lift_slope value="5.9"/>
+        <cd0 value="0.009"/></airfoil><chord value="0.35"/><twist value="-8" unit="deg"/><root_cutout value="0.15"/>
+        <stations count="12" distribution="equal_annulus"><tip_width value="0.04"/></stations>
+        <tip_loss model="prandtl"/><inflow model="pitt_peters"/></aerodynamics>)";
+    std::string c = compactRotor(e, m, S, I, It), x = explicitRotor(e, m, S, I, It);
+    c.insert(c.find("</rotor>"), aero);
+    x.insert(x.find("<mass value=\"50\"/>"), aero);
+    auto a = rotorsim::loadModelFromString(c, "compact.xml");
+    auto b = rotorsim::loadModelFromString(x, "explicit.xml");
+    rotorsim::RotorTestOptions o;
+    o.collective = 0.15;
+    o.cyclicSine = -0.03;
+    o.windSpeed = 0.15 * 40 * 5;
+    o.shaftAngle = -0.05;
+    const auto ra = rotorsim::runRotorTest(a, o), rb = rotorsim::runRotorTest(b, o);
+    std::printf("[ measured ] compact vs explicit: CT %.9f / %.9f, CQ %.9f / %.9f, beta1c %.6f / %.6f\n", ra.CT, rb.CT, ra.CQ,
+                rb.CQ, ra.beta1c, rb.beta1c);
+    constexpr double kSameLoads = 1e-9; // same equations; round-off only
+    EXPECT_NEAR(ra.CT, rb.CT, kSameLoads * std::fabs(ra.CT) * 1e3);
+    EXPECT_NEAR(ra.CQ, rb.CQ, kSameLoads * std::fabs(ra.CQ) * 1e3);
+    EXPECT_NEAR(ra.beta1c, rb.beta1c, 1e-9);
+    EXPECT_NEAR(ra.beta1s, rb.beta1s, 1e-9);
+    EXPECT_GT(ra.CT, 5e-4); // it does lift
 }
 
 TEST(ModelReader, TableInterpolatesOnBreakpoints) {

@@ -288,7 +288,15 @@ RotorLoadsNow calcRotorAero(const Assembly& a, const RotorRuntime& rt, const Sta
         switch (ar.desc.tipLoss) {
         case TipLossModel::None: break;
         case TipLossModel::Factor: in.liftFactor = rR > ar.desc.tipLossFactor ? 0.0 : 1.0; break;
-        case TipLossModel::Prandtl: in.liftFactor = aero::calcPrandtlTipLoss(ar.blades, rR, std::atan2(UP, std::fabs(UT))); break;
+        case TipLossModel::Prandtl: {
+            // inflow angle from the shaft plane (not the pitched section)
+            const SimTK::Vec3 wS = ~R_GS * (airG - vG);
+            const double rh = std::max(std::sqrt(pS[0] * pS[0] + pS[1] * pS[1]), 1e-9);
+            const SimTK::Vec3 tS(-dir * pS[1] / rh, dir * pS[0] / rh, 0); // direction of motion
+            const double phi = std::atan2(-wS[2], std::fabs(dot(wS, tS)));
+            in.liftFactor = aero::calcPrandtlTipLoss(ar.blades, rR, phi);
+            break;
+        }
         }
         const aero::SectionLoads sl = aero::calcSectionLoads(in);
         const SimTK::Vec3 FB(0, dir * sl.fLE * st.dr, sl.fZ * st.dr);
