@@ -14,6 +14,13 @@ for n in 1 5 10; do
   sed "s/segments=\"10\"/segments=\"$n\"/; s/name=\"bo105_hingeless\"/name=\"bo105_4x${n}_flaplag\"/" \
     models/bo105_hingeless.xml > "$W/bo105_4x$n.xml"
 done
+# UH-60A structure only (aerodynamics removed)
+/usr/bin/python3 - "$W" <<'PY'
+import re, sys
+s = open("models/uh60a_articulated.xml").read()
+s = re.sub(r"<aerodynamics>.*?</aerodynamics>", "", s, flags=re.S).replace('name="uh60a_articulated"', 'name="uh60a_structure"')
+open(sys.argv[1] + "/uh60a_structure.xml", "w").write(s)
+PY
 # UH-60A with the exact swashplate constraint instead of pitch links
 sed 's|<hinge type="flap">|<swashplate mode="constraint"/>\n    <hinge type="flap">|; s/name="uh60a_articulated"/name="uh60a_articulated_constraint"/' \
   models/uh60a_articulated.xml > "$W/uh60a_constraint.xml"
@@ -27,8 +34,9 @@ run() { # label model dt
 }
 run fuselage_only models/fuselage_only.xml 0.001
 run teeter2_rigid models/teeter2.xml 0.001
-run uh60a_4x1_rigid_articulated models/uh60a_articulated.xml 0.001
-run uh60a_4x1_rigid_articulated_constraint "$W/uh60a_constraint.xml" 0.001
+run uh60a_4x1_rigid_articulated_aero_pp_10st models/uh60a_articulated.xml 0.001
+run uh60a_4x1_rigid_articulated_structure "$W/uh60a_structure.xml" 0.001
+run uh60a_4x1_rigid_articulated_constraint_aero "$W/uh60a_constraint.xml" 0.001
 for n in 1 5 10; do
   for dt in 0.001 0.0005 0.00025; do run "bo105_4x${n}_flaplag" "$W/bo105_4x$n.xml" "$dt"; done
 done

@@ -1,8 +1,9 @@
 <?xml version="1.0"?>
 <!-- UH-60A Black Hawk: free fuselage with a 4-blade fully articulated main rotor
      (coincident flap/lag hinges, feathering bearing, nonlinear lag damper).
-     Structure only: blade-element aerodynamics and inflow come in a later issue,
-     so in flight this model falls under gravity with its rotor governed.
+     Blade-element main rotor with Pitt-Peters inflow; no tail rotor, fuselage aerodynamics,
+     engine or flight controls yet (a later issue), so in free flight the aircraft yaws under
+     the rotor torque and is not trimmed.
      Numbers: ../shared/reference/uh60a/DATASHEET.md (NASA CR-166309, GenHel,
      transcribed in marek-cel/mscsim-docs, CC0). Body axes x fwd, y right, z down;
      origin at the 7258 kg CG (SL 9.09 m, WL 6.38 m). -->
@@ -78,5 +79,19 @@
       <inertia value="2050.81" unit="kg*m^2"/>
       <torsion_inertia value="2.7" unit="kg*m^2"/>
     </blade>
+    <!-- Blade-element aerodynamics. Chord 0.53 m, SC1095 everywhere (the SC1094 R8 mid-span
+         section has no coefficient tables in the reference data: SC1095 stands in for it),
+         twist table TWSTMR, tip lift-loss factor BTLMR = 0.97 (all CR-166309). Root cut-out
+         0.17 R: inboard end of the airfoil span (TM-103985 layout). 10 stations of equal annulus
+         area with a 5 % R tip element; Pitt-Peters inflow. -->
+    <aerodynamics>
+      <airfoil name="sc1095" file="sc1095_cr166309.csv" alpha_unit="deg"/>
+      <chord value="0.53" unit="m"/>
+      <twist_table file="uh60_main_rotor_twstmr.csv" x_unit="1" y_unit="deg"/>
+      <root_cutout value="0.17"/>
+      <stations count="10" distribution="equal_annulus"><tip_width value="0.05"/></stations>
+      <tip_loss model="factor"><factor value="0.97"/></tip_loss>
+      <inflow model="pitt_peters"/>
+    </aerodynamics>
   </rotor>
 </rotorsim>
