@@ -18,6 +18,7 @@ double norm(const rotorsim::Vec3& v) { return std::sqrt(v.x * v.x + v.y * v.y + 
 void checkConservation(rotorsim::ModelDesc model, double duration, double dt, const char* label) {
     model.settings.gravity = 0;
     for (auto& r : model.rotors) {
+        r.aero.enabled = false; // vacuum: conservation is a check on the structure
         r.drive.mode = rotorsim::DriveMode::Free;
         r.pitchLinkDamping = 0; // the pitch-link spring stays: it is conservative
     }

@@ -57,14 +57,14 @@ TEST(PittPeters, CollectiveStepTimeConstant) {
     auto m = rotorsim::loadModelFromString(hoverRotor("pitt_peters"), "pp.xml");
     rotorsim::Simulation sim(m);
     sim.advanceTo(3.0); // steady
-    const double l1 = sim.getChannel("main_lambda0");
+    const double l1 = sim.getChannel("main_lambda0_1");
     sim.setControl("main.theta0", 8.5 * rt::kPi / 180);
     const double t0 = sim.getTime();
     std::vector<double> t, l;
     while (sim.getTime() < t0 + 1.5) {
         sim.step();
         t.push_back(sim.getTime() - t0);
-        l.push_back(sim.getChannel("main_lambda0"));
+        l.push_back(sim.getChannel("main_lambda0_1"));
     }
     const double l2 = l.back();
     // time to 1 - 1/e of the change

@@ -20,10 +20,12 @@ TEST_P(ShippedModel, AssemblesAndRuns) {
     sim.advanceTo(0.5);
     EXPECT_NEAR(sim.getTime(), 0.5, 1e-9);
     for (double v : sim.getChannels()) EXPECT_TRUE(std::isfinite(v));
-    static const std::regex unit(R"re(.*_(s|m|m_s|deg|deg_s|rad_s|rpm|revs|N_m)$)re");
+    static const std::regex unit(R"re(.*_(s|m|m_s|deg|deg_s|rad_s|rpm|revs|N_m|N|1)$)re");
     for (const auto& n : sim.getChannelNames()) EXPECT_TRUE(std::regex_match(n, unit)) << n << " names no unit";
     // free fall under gravity with nothing else acting on the aircraft as a whole
-    if (model.settings.gravity > 0 && model.parts[0].joint.type == rotorsim::JointType::Free) {
+    bool aero = false;
+    for (const auto& r : model.rotors) aero = aero || r.aero.enabled;
+    if (!aero && model.settings.gravity > 0 && model.parts[0].joint.type == rotorsim::JointType::Free) {
         const double g = model.settings.gravity;
         // the mass centre accelerates at g; the root origin nearly so
         EXPECT_NEAR(sim.getChannel("vd_m_s"), g * 0.5, 0.05 * g * 0.5) << GetParam();
@@ -81,7 +83,7 @@ TEST(MassChange, ScheduledFromModelFileChangesDynamics) {
     // the same change applied at 0.2 s through the model's <mass_change> list
     auto m = rotorsim::loadModel(rt::sourcePath("models/uh60a_articulated.xml"));
     m.settings.gravity = 0;
-    for (auto& r : m.rotors) { r.drive.mode = rotorsim::DriveMode::PrescribedSpeed; r.controls = {}; }
+    for (auto& r : m.rotors) { r.drive.mode = rotorsim::DriveMode::PrescribedSpeed; r.controls = {}; r.aero.enabled = false; }
     rotorsim::MassChange c;
     c.time = 0.2;
     c.part = "main_b1_pitch";

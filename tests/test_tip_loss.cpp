@@ -23,6 +23,7 @@ TipRun fly(bool loseTipCap) {
     model.settings.gravity = 0;
     for (auto& r : model.rotors) {
         r.drive.mode = rotorsim::DriveMode::PrescribedSpeed; // ideal governor
+        r.aero.enabled = false;                              // vacuum: the imbalance alone
         r.controls = {};
     }
     rotorsim::Simulation sim(model);

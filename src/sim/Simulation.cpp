@@ -125,12 +125,12 @@ struct Simulation::Impl {
             };
             addChannel(n + "_thrust_N", load(&RotorLoadsNow::thrust));
             addChannel(n + "_aero_torque_N_m", load(&RotorLoadsNow::torque));
-            addChannel(n + "_CT", load(&RotorLoadsNow::CT));
-            addChannel(n + "_mu", load(&RotorLoadsNow::mu));
-            if (r.aero->nStates >= 1) addChannel(n + "_lambda0", load(&RotorLoadsNow::lambda0));
+            addChannel(n + "_CT_1", load(&RotorLoadsNow::CT));
+            addChannel(n + "_mu_1", load(&RotorLoadsNow::mu));
+            if (r.aero->nStates >= 1) addChannel(n + "_lambda0_1", load(&RotorLoadsNow::lambda0));
             if (r.aero->nStates == 3) {
-                addChannel(n + "_lambda_s", load(&RotorLoadsNow::lambdaS));
-                addChannel(n + "_lambda_c", load(&RotorLoadsNow::lambdaC));
+                addChannel(n + "_lambda_s_1", load(&RotorLoadsNow::lambdaS));
+                addChannel(n + "_lambda_c_1", load(&RotorLoadsNow::lambdaC));
             }
             for (int k = 0; k < r.aero->blades; ++k) {
                 addChannel(n + "_b" + std::to_string(k + 1) + "_tip_flap_deg", [ap, rp, k](const State& s) {
