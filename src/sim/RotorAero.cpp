@@ -255,30 +255,48 @@ RotorLoadsNow calcRotorAero(const Assembly& a, const RotorRuntime& rt, const Sta
 
     SimTK::Vec3 F_S(0), M_S(0);
     double CS = 0, CC = 0;
+    const double cd = std::cos(L.psiDownwind), sd = std::sin(L.psiDownwind);
+    // per body: pose and velocity fetched once, loads accumulated into one spatial force
+    MobilizedBodyIndex curBody;
+    Transform X_GB;
+    SpatialVec V_GB, load(SimTK::Vec3(0), SimTK::Vec3(0));
+    auto flush = [&]() {
+        if (bodyForces && curBody.isValid()) (*bodyForces)[curBody] += load;
+        load = SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0));
+    };
     for (const AeroStation& st : ar.stations) {
-        const auto& mb = matter.getMobilizedBody(st.body.mobod);
-        const Transform& X_GB = mb.getBodyTransform(s);
-        const SimTK::Vec3 pG = X_GB * st.p_BS;
-        const SimTK::Vec3 vG = mb.findStationVelocityInGround(s, st.p_BS);
+        if (!curBody.isValid() || st.body.mobod != curBody) {
+            flush();
+            curBody = st.body.mobod;
+            const auto& mb = matter.getMobilizedBody(curBody);
+            X_GB = mb.getBodyTransform(s);
+            V_GB = mb.getBodyVelocity(s);
+        }
+        const SimTK::Vec3 p_BS_G = X_GB.R() * st.p_BS; // body origin to station, in ground
+        const SimTK::Vec3 pG = X_GB.p() + p_BS_G;
+        const SimTK::Vec3 vG = V_GB[1] + cross(V_GB[0], p_BS_G);
         const SimTK::Vec3 pS = ~R_GS * (pG - pHub);
-        const double rbar = std::sqrt(pS[0] * pS[0] + pS[1] * pS[1]) / ar.radius;
-        const double psi = std::atan2(dir * pS[1], pS[0]);
-        const double psiW = psi - L.psiDownwind; // azimuth from downwind
+        const double rh = std::max(std::sqrt(pS[0] * pS[0] + pS[1] * pS[1]), 1e-12);
+        const double rbar = rh / ar.radius;
+        // azimuth from downwind, as sine and cosine
+        const double cpsi = pS[0] / rh, spsi = dir * pS[1] / rh;
+        const double cW = cpsi * cd + spsi * sd, sW = spsi * cd - cpsi * sd;
         double lambdaI = 0;
         switch (ar.desc.inflow) {
         case InflowModel::None: break;
         case InflowModel::Uniform: lambdaI = lam0; break;
-        case InflowModel::ManglerSquire: lambdaI = lam0 * aero::calcManglerSquireRatio(rbar, psiW, alphaDisc, msTerms); break;
-        case InflowModel::PittPeters: lambdaI = lam0 + rbar * (lamS * std::sin(psiW) + lamC * std::cos(psiW)); break;
+        case InflowModel::ManglerSquire:
+            lambdaI = lam0 * aero::calcManglerSquireRatio(rbar, std::atan2(sW, cW), alphaDisc, msTerms);
+            break;
+        case InflowModel::PittPeters: lambdaI = lam0 + rbar * (lamS * sW + lamC * cW); break;
         }
         const SimTK::Vec3 airG = ar.wind - lambdaI * OR * zS;
-        const SimTK::Vec3 wB = ~X_GB.R() * (airG - vG);
+        const SimTK::Vec3 wG = airG - vG;
+        const SimTK::Vec3 wB = ~X_GB.R() * wG;
         // body axes: x radial, z up the shaft, leading edge along dir * y
-        const double UT = -dir * wB[1];
-        const double UP = -wB[2];
         aero::SectionInput in;
-        in.UT = UT;
-        in.UP = UP;
+        in.UT = -dir * wB[1];
+        in.UP = -wB[2];
         in.chord = st.chord;
         in.twist = st.twist;
         in.density = rho;
@@ -290,8 +308,7 @@ RotorLoadsNow calcRotorAero(const Assembly& a, const RotorRuntime& rt, const Sta
         case TipLossModel::Factor: in.liftFactor = rR > ar.desc.tipLossFactor ? 0.0 : 1.0; break;
         case TipLossModel::Prandtl: {
             // inflow angle from the shaft plane (not the pitched section)
-            const SimTK::Vec3 wS = ~R_GS * (airG - vG);
-            const double rh = std::max(std::sqrt(pS[0] * pS[0] + pS[1] * pS[1]), 1e-9);
+            const SimTK::Vec3 wS = ~R_GS * wG;
             const SimTK::Vec3 tS(-dir * pS[1] / rh, dir * pS[0] / rh, 0); // direction of motion
             const double phi = std::atan2(-wS[2], std::fabs(dot(wS, tS)));
             in.liftFactor = aero::calcPrandtlTipLoss(ar.blades, rR, phi);
@@ -299,21 +316,18 @@ RotorLoadsNow calcRotorAero(const Assembly& a, const RotorRuntime& rt, const Sta
         }
         }
         const aero::SectionLoads sl = aero::calcSectionLoads(in);
-        const SimTK::Vec3 FB(0, dir * sl.fLE * st.dr, sl.fZ * st.dr);
-        const SimTK::Vec3 MB(dir * sl.mPitch * st.dr, 0, 0);
-        const SimTK::Vec3 FG = X_GB.R() * FB;
-        const SimTK::Vec3 MG = X_GB.R() * MB;
-        if (bodyForces) {
-            mb.applyForceToBodyPoint(s, st.p_BS, FG, *bodyForces);
-            mb.applyBodyTorque(s, MG, *bodyForces);
-        }
+        const SimTK::Vec3 FG = X_GB.R() * SimTK::Vec3(0, dir * sl.fLE * st.dr, sl.fZ * st.dr);
+        const SimTK::Vec3 MG = X_GB.R() * SimTK::Vec3(dir * sl.mPitch * st.dr, 0, 0);
+        load[0] += cross(p_BS_G, FG) + MG;
+        load[1] += FG;
         const SimTK::Vec3 FS = ~R_GS * FG;
         F_S += FS;
         M_S += cross(pS, FS) + ~R_GS * MG;
         const double dT = FS[2];
-        CS += dT * rbar * std::sin(psiW);
-        CC += dT * rbar * std::cos(psiW);
+        CS += dT * rbar * sW;
+        CC += dT * rbar * cW;
     }
+    flush();
     L.thrust = F_S[2];
     // H rearward (downwind) and Y towards the advancing side, in the wind's frame
     const double c = std::cos(L.psiDownwind), sn = std::sin(L.psiDownwind);
