@@ -128,3 +128,32 @@ TEST(Momentum, ClimbForwardFlightAndDescent) {
 }
 
 } // namespace
+
+namespace {
+
+// Annulus momentum in hover, linear lift, untwisted, no tip loss: each annulus
+// satisfies sigma a / 2 (theta r^2 - lambda r) / 2... i.e. the classical BEMT result
+//   lambda(r) = (sigma a / 16) (sqrt(1 + 32 theta r / (sigma a)) - 1)   [Leishman, Principles of Helicopter Aerodynamics, 3.2]
+// and CT = sum 4 lambda^2 r dr over the stations.
+TEST(Annulus, HoverMatchesBladeElementMomentumTheory) {
+    std::string xml = hoverRotor("annulus");
+    auto m = rotorsim::loadModelFromString(xml, "annulus.xml");
+    rotorsim::RotorTestOptions o;
+    const double theta = 8 * rt::kPi / 180;
+    o.collective = theta;
+    o.tolerance = 1e-7;
+    const auto r = rotorsim::runRotorTest(m, o);
+    const double sa = 4 * kChord / (rt::kPi * kR) * kA;
+    double CT = 0;
+    const int n = 40;
+    for (int i = 0; i < n; ++i) {
+        const double rr = (i + 0.5) / n;
+        const double l = sa / 16 * (std::sqrt(1 + 32 * theta * rr / sa) - 1);
+        CT += 4 * l * l * rr / n;
+    }
+    std::printf("[ measured ] annulus inflow hover CT %.6f vs BEMT %.6f (%+.3f %%)\n", r.CT, CT, 100 * (r.CT / CT - 1));
+    EXPECT_TRUE(r.converged);
+    EXPECT_NEAR(r.CT / CT, 1, 0.005); // small-angle BEMT vs full-angle sections
+}
+
+} // namespace

@@ -92,7 +92,7 @@ int main(int argc, char** argv) {
     rotor->add_option("--rpm", rpm, "rotor speed [rpm] (default: rated)");
     rotor->add_option("--speed-ms", speed, "tunnel speed [m/s]");
     rotor->add_option("--shaft-angle-deg", shaft, "shaft angle of attack, aft tilt positive [deg]");
-    rotor->add_option("--inflow", inflowKind, "none, uniform, mangler_squire or pitt_peters (default: the model's)");
+    rotor->add_option("--inflow", inflowKind, "none, uniform, mangler_squire, pitt_peters or annulus (default: the model's)");
     rotor->add_option("--dt", dt, "step [s] (default: the model's, at most 2 deg of azimuth)");
     rotor->add_flag("--gravity", gravityOn, "apply gravity to the blades");
     rotor->add_flag("--json", json, "print one JSON object");
@@ -133,6 +133,7 @@ int main(int argc, char** argv) {
                 else if (inflowKind == "uniform") o.inflow = static_cast<int>(rotorsim::InflowModel::Uniform);
                 else if (inflowKind == "mangler_squire") o.inflow = static_cast<int>(rotorsim::InflowModel::ManglerSquire);
                 else if (inflowKind == "pitt_peters") o.inflow = static_cast<int>(rotorsim::InflowModel::PittPeters);
+                else if (inflowKind == "annulus") o.inflow = static_cast<int>(rotorsim::InflowModel::Annulus);
                 else throw rotorsim::UsageError("--inflow '" + inflowKind + "': expected none, uniform, mangler_squire or pitt_peters");
             }
             const auto r = rotorsim::runRotorTest(desc, o);

@@ -488,9 +488,10 @@ void readAero(Elem& e, RotorAeroDesc& a) {
         tl->finish();
     }
     if (auto in = e.child("inflow")) {
-        const std::string m = in->choice("model", {"none", "uniform", "mangler_squire", "pitt_peters"}, std::nullopt);
+        const std::string m = in->choice("model", {"none", "uniform", "mangler_squire", "pitt_peters", "annulus"}, std::nullopt);
         a.inflow = m == "none" ? InflowModel::None : m == "uniform" ? InflowModel::Uniform
-                 : m == "mangler_squire" ? InflowModel::ManglerSquire : InflowModel::PittPeters;
+                 : m == "mangler_squire" ? InflowModel::ManglerSquire : m == "pitt_peters" ? InflowModel::PittPeters
+                 : InflowModel::Annulus;
         a.manglerSquireTerms = in->intAttr("terms", 4);
         if (a.manglerSquireTerms < 0 || a.manglerSquireTerms > 40) in->fail("terms must be 0..40");
         in->finish();

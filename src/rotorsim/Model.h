@@ -139,7 +139,9 @@ enum class InflowModel {
     None,          ///< no induced velocity
     Uniform,       ///< one state: momentum / Glauert mean inflow with its apparent mass
     ManglerSquire, ///< the same mean, distributed by Mangler & Squire
-    PittPeters     ///< three states: mean, sine and cosine first harmonics
+    PittPeters,    ///< three states: mean, sine and cosine first harmonics
+    Annulus        ///< one state per radial station: annulus momentum (blade-element momentum theory),
+                   ///< Prandtl's F in the momentum balance when tip_loss is prandtl
 };
 
 /// Blade-element aerodynamics of one rotor. Radii are fractions of R.

@@ -100,6 +100,17 @@ public:
             const auto& ar = *r.aero;
             const RotorLoadsNow& L = ar.last;
             const double omega = std::max(std::fabs(L.omega), 1e-3);
+            if (ar.desc.inflow == InflowModel::Annulus) {
+                // per annulus: M0 dl/dtau = C_k - 2 F_k l V_k, steady = blade-element momentum
+                for (int k = 0; k < ar.nStates; ++k) {
+                    const double l = z[ar.zStart + k];
+                    const double V = std::sqrt(L.mu * L.mu + (L.lambdaClimb + l) * (L.lambdaClimb + l));
+                    const double F = L.annulusF.empty() ? 1.0 : std::max(L.annulusF[k], 1e-3);
+                    const double C = L.annulusC.empty() ? 0.0 : L.annulusC[k];
+                    zdot[ar.zStart + k] = omega * (C - 2 * F * l * std::max(V, 1e-4)) / aero::kPittPetersM0;
+                }
+                continue;
+            }
             if (ar.nStates == 1) {
                 // mean row alone: M0 dlambda/dtau = CT - 2 V_T lambda0 (steady: momentum / Glauert)
                 const double l0 = z[ar.zStart];
@@ -202,11 +213,17 @@ void addRotorAerodynamics(Assembly& a) {
             }
             ar->tips.push_back({bb.back().bp, SimTK::Vec3(rd.radius - bb.back().r0, 0, 0)});
         }
-        ar->nStates = rd.aero.inflow == InflowModel::None ? 0 : rd.aero.inflow == InflowModel::PittPeters ? 3 : 1;
+        ar->stationsPerBlade = static_cast<int>(rs.size());
+        ar->annulusR = rs;
+        ar->annulusW = ws;
+        ar->nStates = rd.aero.inflow == InflowModel::None ? 0 : rd.aero.inflow == InflowModel::PittPeters ? 3
+                    : rd.aero.inflow == InflowModel::Annulus ? ar->stationsPerBlade : 1;
         ar->zStart = zCount;
         zCount += ar->nStates;
         const char* zn[] = {".lambda0", ".lambda_s", ".lambda_c"};
-        for (int k = 0; k < ar->nStates; ++k) a.zNames.push_back(rd.name + zn[k]);
+        for (int k = 0; k < ar->nStates; ++k)
+            a.zNames.push_back(rd.name + (rd.aero.inflow == InflowModel::Annulus ? ".lambda_annulus" + std::to_string(k + 1)
+                                                                                  : std::string(zn[k])));
         rt.aero = ar;
         Force::Custom(a.forces, new RotorAeroForce(&a, &rt));
     }
@@ -244,6 +261,19 @@ RotorLoadsNow calcRotorAero(const Assembly& a, const RotorRuntime& rt, const Sta
         lam0 = z[ar.zStart];
         if (ar.nStates == 3) { lamS = z[ar.zStart + 1]; lamC = z[ar.zStart + 2]; }
     }
+    const bool annulus = ar.desc.inflow == InflowModel::Annulus;
+    if (annulus) {
+        const Vector& z = s.getZ(a.inflowSubsystem);
+        // mean induced inflow: area-weighted over the annuli
+        double sw = 0, sl = 0;
+        for (int k = 0; k < ar.nStates; ++k) {
+            sw += ar.annulusR[k] * ar.annulusW[k];
+            sl += z[ar.zStart + k] * ar.annulusR[k] * ar.annulusW[k];
+        }
+        lam0 = sw > 0 ? sl / sw : 0;
+        L.annulusC.assign(ar.nStates, 0.0);
+        L.annulusF.assign(ar.nStates, 0.0);
+    }
     L.lambda0 = lam0;
     L.lambdaS = lamS;
     L.lambdaC = lamC;
@@ -264,7 +294,10 @@ RotorLoadsNow calcRotorAero(const Assembly& a, const RotorRuntime& rt, const Sta
         if (bodyForces && curBody.isValid()) (*bodyForces)[curBody] += load;
         load = SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0));
     };
+    int stationIndex = -1;
     for (const AeroStation& st : ar.stations) {
+        ++stationIndex;
+        const int k = ar.stationsPerBlade > 0 ? stationIndex % ar.stationsPerBlade : 0;
         if (!curBody.isValid() || st.body.mobod != curBody) {
             flush();
             curBody = st.body.mobod;
@@ -289,6 +322,7 @@ RotorLoadsNow calcRotorAero(const Assembly& a, const RotorRuntime& rt, const Sta
             lambdaI = lam0 * aero::calcManglerSquireRatio(rbar, std::atan2(sW, cW), alphaDisc, msTerms);
             break;
         case InflowModel::PittPeters: lambdaI = lam0 + rbar * (lamS * sW + lamC * cW); break;
+        case InflowModel::Annulus: lambdaI = s.getZ(a.inflowSubsystem)[ar.zStart + k]; break;
         }
         const SimTK::Vec3 airG = ar.wind - lambdaI * OR * zS;
         const SimTK::Vec3 wG = airG - vG;
@@ -311,7 +345,10 @@ RotorLoadsNow calcRotorAero(const Assembly& a, const RotorRuntime& rt, const Sta
             const SimTK::Vec3 wS = ~R_GS * wG;
             const SimTK::Vec3 tS(-dir * pS[1] / rh, dir * pS[0] / rh, 0); // direction of motion
             const double phi = std::atan2(-wS[2], std::fabs(dot(wS, tS)));
-            in.liftFactor = aero::calcPrandtlTipLoss(ar.blades, rR, phi);
+            const double F = aero::calcPrandtlTipLoss(ar.blades, rR, phi);
+            // blade-element momentum: F belongs in the annulus momentum balance, not on the lift
+            if (annulus) L.annulusF[k] += F / ar.blades;
+            else in.liftFactor = F;
             break;
         }
         }
@@ -326,8 +363,16 @@ RotorLoadsNow calcRotorAero(const Assembly& a, const RotorRuntime& rt, const Sta
         const double dT = FS[2];
         CS += dT * rbar * sW;
         CC += dT * rbar * cW;
+        if (annulus) L.annulusC[k] += dT; // summed over the blades: the annulus thrust
     }
     flush();
+    if (annulus) {
+        for (int k = 0; k < ar.nStates; ++k) {
+            // thrust over annulus area 2 pi r dr, in rho (Omega R)^2: C_k = dCT / (2 rbar drbar)
+            L.annulusC[k] /= norm * 2 * ar.annulusR[k] * ar.annulusW[k];
+            if (ar.desc.tipLoss != TipLossModel::Prandtl) L.annulusF[k] = 1.0;
+        }
+    }
     L.thrust = F_S[2];
     // H rearward (downwind) and Y towards the advancing side, in the wind's frame
     const double c = std::cos(L.psiDownwind), sn = std::sin(L.psiDownwind);

@@ -31,6 +31,8 @@ struct RotorLoadsNow {
     double mu = 0, lambdaClimb = 0, omega = 0;
     double psiDownwind = 0;                    ///< azimuth of the downwind direction [rad]
     double lambda0 = 0, lambdaS = 0, lambdaC = 0;
+    std::vector<double> annulusC;  ///< annulus model: thrust of each annulus over its area, rho (Omega R)^2 units
+    std::vector<double> annulusF;  ///< annulus model: Prandtl factor of each annulus (blade mean)
 };
 
 struct RotorAeroRuntime {
@@ -45,6 +47,8 @@ struct RotorAeroRuntime {
     aero::AtmosphereState air{};
     SimTK::Vec3 wind{0};          ///< [m/s] in ground
     int zStart = 0, nStates = 0;  ///< this rotor's inflow states in the inflow subsystem
+    int stationsPerBlade = 0;
+    std::vector<double> annulusR, annulusW; ///< r/R and width of each annulus
     mutable RotorLoadsNow last;   ///< from the latest force evaluation (read by the inflow subsystem)
 };
 
