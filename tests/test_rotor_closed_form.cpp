@@ -101,23 +101,78 @@ TEST(RotorClosedForm, HoverConingFromLockNumber) {
     EXPECT_NEAR(r.beta0 / expected, 1, kConingTol);
 }
 
+// The closed forms are small-angle, first-harmonic results: checked where those
+// assumptions hold (theta = 3 deg, so beta stays below 2 deg).
 TEST(RotorClosedForm, ForwardFlightFlapping) {
-    const double theta = 8.0, th = theta * rt::kPi / 180, g = lockNumber();
+    const double theta = 3.0, th = theta * rt::kPi / 180, g = lockNumber();
     for (double mu : {0.1, 0.2, 0.3}) {
         const auto r = stand(true, theta, mu);
         const double lam = r.lambdaTotal;
         const double b0 = g * (th * (1 + mu * mu) / 8 - lam / 6);
         const double b1c = -2 * mu * (4 * th / 3 - lam) / (1 - mu * mu / 2);
         const double b1s = -(4.0 / 3.0) * mu * b0 / (1 + mu * mu / 2);
-        std::printf("[ measured ] mu %.1f: beta0 %.5f vs %.5f; beta1c %.5f vs %.5f (%+.2f %%); beta1s %.5f vs %.5f (%+.2f %%)\n",
-                    mu, r.beta0, b0, r.beta1c, b1c, 100 * (r.beta1c / b1c - 1), r.beta1s, b1s, 100 * (r.beta1s / b1s - 1));
+        std::printf("[ measured ] theta 3 deg, mu %.1f: beta0 %.5f vs %.5f (%+.2f %%); beta1c %.5f vs %.5f (%+.2f %%); "
+                    "beta1s %.5f vs %.5f (%+.2f %%)\n",
+                    mu, r.beta0, b0, 100 * (r.beta0 / b0 - 1), r.beta1c, b1c, 100 * (r.beta1c / b1c - 1), r.beta1s, b1s,
+                    100 * (r.beta1s / b1s - 1));
         EXPECT_NEAR(r.beta1c / b1c, 1, kFlappingTol) << "mu " << mu;
-        // KNOWN GAP: at mu = 0.3 beta1s differs by 6.3 %, beyond the 5 %. Suspected: the
-        // closed form is a first-harmonic balance without reversed flow, the simulation has the
-        // full-range airfoil in the reversed-flow circle and all harmonics. Not yet resolved.
-        constexpr double kBeta1sMu03Tol = 0.07;
-        EXPECT_NEAR(r.beta1s / b1s, 1, mu < 0.25 ? kFlappingTol : kBeta1sMu03Tol) << "mu " << mu;
+        EXPECT_NEAR(r.beta1s / b1s, 1, kFlappingTol) << "mu " << mu;
         EXPECT_NEAR(r.beta0 / b0, 1, kFlappingTol) << "mu " << mu;
+    }
+}
+
+// The classical flap equation of a rigid blade hinged at the centre, integrated
+// here in time with all harmonics (an independent formulation, not the
+// first-harmonic closed form):
+//   beta'' + beta = (gamma/2) int_0^1 r (theta UT^2 - UP UT) dr,
+//   UT = r + mu sin psi, UP = lambda + r beta' + mu beta cos psi.
+void classicalFlapping(double g, double th, double mu, double lam, double& b0, double& b1c, double& b1s) {
+    const int nr = 200, perRev = 720;
+    const double h = 2 * rt::kPi / perRev;
+    auto rhs = [&](double psi, double b, double bd, double& db, double& dbd) {
+        double m = 0;
+        for (int i = 0; i < nr; ++i) {
+            const double r = (i + 0.5) / nr;
+            const double UT = r + mu * std::sin(psi), UP = lam + r * bd + mu * b * std::cos(psi);
+            m += r * (th * UT * UT - UP * UT) / nr;
+        }
+        db = bd;
+        dbd = -b + g / 2 * m;
+    };
+    double b = 0.05, bd = 0, psi = 0;
+    b0 = b1c = b1s = 0;
+    for (int n = 0; n < perRev * 30; ++n) {
+        double k1b, k1d, k2b, k2d, k3b, k3d, k4b, k4d;
+        rhs(psi, b, bd, k1b, k1d);
+        rhs(psi + h / 2, b + h / 2 * k1b, bd + h / 2 * k1d, k2b, k2d);
+        rhs(psi + h / 2, b + h / 2 * k2b, bd + h / 2 * k2d, k3b, k3d);
+        rhs(psi + h, b + h * k3b, bd + h * k3d, k4b, k4d);
+        b += h / 6 * (k1b + 2 * k2b + 2 * k3b + k4b);
+        bd += h / 6 * (k1d + 2 * k2d + 2 * k3d + k4d);
+        psi += h;
+        if (n >= perRev * 29) {
+            b0 += b / perRev;
+            b1c += 2 * b * std::cos(psi) / perRev;
+            b1s += 2 * b * std::sin(psi) / perRev;
+        }
+    }
+}
+
+// At theta = 8 deg the flapping reaches 6 deg and the exact multibody kinematics
+// (sin beta, cos beta, large inflow angles) depart from the small-angle equation:
+// measured 2.8 % in beta1s at mu = 0.3, 0.2 % at theta = 2 deg.
+TEST(RotorClosedForm, ForwardFlightFlappingAgainstClassicalAllHarmonics) {
+    constexpr double kLargeAngleTol = 0.035; // small-angle linearisation at beta ~ 6 deg
+    const double theta = 8.0, th = theta * rt::kPi / 180, g = lockNumber();
+    for (double mu : {0.2, 0.3}) {
+        const auto r = stand(true, theta, mu);
+        double b0, b1c, b1s;
+        classicalFlapping(g, th, mu, r.lambdaTotal, b0, b1c, b1s);
+        std::printf("[ measured ] theta 8 deg, mu %.1f vs classical all-harmonic: beta0 %+.2f %%, beta1c %+.2f %%, beta1s %+.2f %%\n",
+                    mu, 100 * (r.beta0 / b0 - 1), 100 * (r.beta1c / b1c - 1), 100 * (r.beta1s / b1s - 1));
+        EXPECT_NEAR(r.beta0 / b0, 1, kLargeAngleTol);
+        EXPECT_NEAR(r.beta1c / b1c, 1, kLargeAngleTol);
+        EXPECT_NEAR(r.beta1s / b1s, 1, kLargeAngleTol);
     }
 }
 
