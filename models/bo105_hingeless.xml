@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- Bo105: free fuselage with a 4-blade hingeless main rotor, each blade a
+<!-- Bo105: free fuselage with a 4-blade hingeless main rotor with blade-element aerodynamics, each blade a
      feathering bearing followed by 10 rigid segments joined by flap and lag
      spring hinges (elastic blade standing in for the hingeless flexure).
      Data: ../shared/reference/bo105/DATASHEET.md (Padfield, via HEROES).
@@ -56,5 +56,18 @@
         <station r="4.91" mass="2.6351"  ei_flap="3.0e4" ei_lag="1.4e5" i_torsion="1.5184"/>
       </properties>
     </blade>
+    <!-- Blade-element aerodynamics: chord 0.27 m, linear twist -0.14 rad (-8.02 deg) (Bo105 data
+         sheet 1, HEROES F1), NACA 0012 sections as in the HEROES blade-element variant (F3; table
+         from NACA TN-3361). Aerodynamic root 0.15 R is our assumption (hub and flexure inboard).
+         Prandtl tip loss, 10 stations (one per segment), Pitt-Peters inflow. -->
+    <aerodynamics>
+      <airfoil name="naca0012" file="naca0012_tn3361.csv" alpha_unit="deg"/>
+      <chord value="0.27" unit="m"/>
+      <twist value="-0.14" unit="rad"/>
+      <root_cutout value="0.15"/>
+      <stations count="10"/>
+      <tip_loss model="prandtl"/>
+      <inflow model="pitt_peters"/>
+    </aerodynamics>
   </rotor>
 </rotorsim>

@@ -39,6 +39,7 @@ struct BuiltPart {
 struct PinRuntime {
     BuiltPart joint;
     HingeSpring spring;
+    mutable int qi = -1, ui = -1; ///< index into the State's q and u, found on first use (topology is fixed)
 };
 
 /// Values the force adapters and constraints read while running. Owned by the

@@ -21,8 +21,16 @@ public:
 
     void calcForce(const State& s, Vector_<SpatialVec>&, Vector_<SimTK::Vec3>&, Vector& mobilityForces) const override {
         const auto& matter = m_a->matter;
+        const Vector& Q = s.getQ();
+        const Vector& U = s.getU();
         for (const auto& p : m_a->pins) {
-            const double q = p.joint.getQ(matter, s), u = p.joint.getU(matter, s);
+            if (p.qi < 0) {
+                const auto& mb = matter.getMobilizedBody(p.joint.mobod);
+                p.qi = mb.getFirstQIndex(s) + p.joint.qIndex;
+                p.ui = mb.getFirstUIndex(s) + p.joint.qIndex;
+            }
+            const double sg = p.joint.qSign;
+            const double q = sg * Q[p.qi], u = sg * U[p.ui];
             const auto& sp = p.spring;
             double tau = -sp.stiffness * (q - sp.restAngle) - sp.damping * u;
             if (!sp.damperForceVsRate.empty()) tau -= sp.damperArm * damperForce(sp, sp.damperArm * u);
@@ -30,7 +38,7 @@ public:
                 if (q > sp.upperStop) tau -= sp.stopStiffness * (q - sp.upperStop) + sp.stopDamping * u;
                 else if (q < sp.lowerStop) tau -= sp.stopStiffness * (q - sp.lowerStop) + sp.stopDamping * u;
             }
-            p.joint.applyTorque(matter, s, tau, mobilityForces);
+            mobilityForces[p.ui] += sg * tau;
         }
     }
 
