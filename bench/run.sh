@@ -11,7 +11,7 @@ trap 'rm -rf "$W"' EXIT
 cp models/*.csv "$W"/ 2>/dev/null || true
 # Bo105 hingeless rotor with 1, 5 and 10 elastic (flap + lag) segments per blade
 for n in 1 5 10; do
-  sed "s/segments=\"10\"/segments=\"$n\"/; s/name=\"bo105_hingeless\"/name=\"bo105_4x${n}_flaplag\"/" \
+  sed "s/segments=\"10\"/segments=\"$n\"/; s/name=\"bo105_hingeless\"/name=\"bo105_4x${n}_flaplag_aero\"/" \
     models/bo105_hingeless.xml > "$W/bo105_4x$n.xml"
 done
 # UH-60A structure only (aerodynamics removed)
@@ -38,5 +38,5 @@ run uh60a_4x1_rigid_articulated_aero_pp_10st models/uh60a_articulated.xml 0.001
 run uh60a_4x1_rigid_articulated_structure "$W/uh60a_structure.xml" 0.001
 run uh60a_4x1_rigid_articulated_constraint_aero "$W/uh60a_constraint.xml" 0.001
 for n in 1 5 10; do
-  for dt in 0.001 0.0005 0.00025; do run "bo105_4x${n}_flaplag" "$W/bo105_4x$n.xml" "$dt"; done
+  for dt in 0.001 0.0005 0.00025; do run "bo105_4x${n}_flaplag_aero" "$W/bo105_4x$n.xml" "$dt"; done
 done
