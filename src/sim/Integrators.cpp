@@ -10,7 +10,7 @@ constexpr double kProjectionTolerance = 1e-10; // constraint error left after a 
 
 class RK4Stepper : public Stepper {
 public:
-    RK4Stepper(const MultibodySystem& sys, bool constraints) : m_sys(sys), m_constraints(constraints) {}
+    RK4Stepper(const MultibodySystem& sys, const StepperNeeds& n) : m_sys(sys), m_needs(n) {}
     void initialize(const State& s) override {
         m_state = s;
         m_sys.realize(m_state, Stage::Velocity);
@@ -31,8 +31,12 @@ public:
         m_tmp = m_y0 + (h / 6.0) * (m_k1 + 2.0 * m_k2 + 2.0 * m_k3 + m_k4);
         m_state.setTime(t0 + h);
         m_state.updY() = m_tmp;
-        m_sys.prescribe(m_state);
-        if (m_constraints) m_sys.project(m_state, kProjectionTolerance);
+        if (m_needs.motions) m_sys.prescribe(m_state);
+        if (m_needs.constraints) m_sys.project(m_state, kProjectionTolerance);
+        else if (m_needs.quaternions) {
+            m_sys.realize(m_state, Stage::Time);
+            m_sys.getMatterSubsystem().normalizeQuaternions(m_state);
+        }
         // realized to Velocity lazily, when a channel is read
     }
 
@@ -40,13 +44,13 @@ private:
     void eval(double t, const Vector& y, Vector& ydot) {
         m_state.setTime(t);
         m_state.updY() = y;
-        m_sys.prescribe(m_state);
+        if (m_needs.motions) m_sys.prescribe(m_state);
         m_sys.realize(m_state, Stage::Acceleration);
         ydot = m_state.getYDot();
     }
 
     const MultibodySystem& m_sys;
-    bool m_constraints;
+    StepperNeeds m_needs;
     State m_state;
     Vector m_y0, m_k1, m_k2, m_k3, m_k4, m_tmp;
 };
@@ -93,14 +97,14 @@ private:
 
 } // namespace
 
-std::unique_ptr<Stepper> makeStepper(IntegratorKind kind, const MultibodySystem& system, bool hasConstraints) {
+std::unique_ptr<Stepper> makeStepper(IntegratorKind kind, const MultibodySystem& system, const StepperNeeds& needs) {
     switch (kind) {
-    case IntegratorKind::RK4: return std::make_unique<RK4Stepper>(system, hasConstraints);
+    case IntegratorKind::RK4: return std::make_unique<RK4Stepper>(system, needs);
     case IntegratorKind::RK3: return std::make_unique<SimbodyStepper<RungeKutta3Integrator>>(system, 3);
     case IntegratorKind::SemiExplicitEuler2: return std::make_unique<SimbodyStepper<SemiExplicitEuler2Integrator>>(system, 2);
     case IntegratorKind::RKMerson: return std::make_unique<SimbodyStepper<RungeKuttaMersonIntegrator>>(system, 5);
     }
-    return std::make_unique<RK4Stepper>(system, hasConstraints);
+    return std::make_unique<RK4Stepper>(system, needs);
 }
 
 } // namespace rotorsim

@@ -23,6 +23,12 @@ public:
     virtual int getStagesPerStep() const = 0;
 };
 
-std::unique_ptr<Stepper> makeStepper(IntegratorKind kind, const SimTK::MultibodySystem& system, bool hasConstraints);
+/// What the RK4 stepper must do besides integrating: project constraints,
+/// normalise the free root's quaternion, apply prescribed motion.
+struct StepperNeeds {
+    bool constraints = false, quaternions = false, motions = false;
+};
+
+std::unique_ptr<Stepper> makeStepper(IntegratorKind kind, const SimTK::MultibodySystem& system, const StepperNeeds& needs);
 
 } // namespace rotorsim

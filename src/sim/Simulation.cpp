@@ -231,9 +231,11 @@ Simulation::Simulation(const ModelDesc& model, const SimulationOptions& opts) : 
     im.dt = opts.dt > 0 ? opts.dt : set.dt;
     im.outputInterval = opts.outputInterval >= 0 ? opts.outputInterval : set.outputInterval;
     const IntegratorKind kind = opts.integrator >= 0 ? static_cast<IntegratorKind>(opts.integrator) : set.integrator;
-    bool hasFree = false;
-    for (const auto& p : im.asmb.parts) hasFree = hasFree || p.isFree;
-    im.stepper = makeStepper(kind, im.asmb.system, im.asmb.hasConstraints() || hasFree);
+    StepperNeeds needs;
+    for (const auto& p : im.asmb.parts) needs.quaternions = needs.quaternions || p.isFree;
+    needs.constraints = im.asmb.hasConstraints();
+    for (const auto& r : model.rotors) needs.motions = needs.motions || r.drive.mode == DriveMode::PrescribedSpeed;
+    im.stepper = makeStepper(kind, im.asmb.system, needs);
     im.stepper->initialize(im.asmb.makeInitialState());
     im.pending = model.massChanges;
     std::sort(im.pending.begin(), im.pending.end(), [](const MassChange& a, const MassChange& b) { return a.time < b.time; });
