@@ -17,6 +17,7 @@ set(ROTORSIM_TESTS
   test_rotor_closed_form
   test_inflow
   test_airfoil
+  test_ground
 )
 foreach(t ${ROTORSIM_TESTS})
   add_executable(${t} ${t}.cpp)

@@ -509,6 +509,7 @@ void readAtmosphere(Elem& e, ModelDesc& m) {
     m.atmosphere.altitude = e.quantity("altitude", kLength, 0.0);
     m.atmosphere.temperatureOffset = e.quantity("temperature_offset", kTemperature, 0.0);
     m.atmosphere.wind = e.vec3("wind", kVelocity, Vec3{});
+    m.atmosphere.groundLevel = e.quantity("ground_level", kLength, 0.0);
     if (m.atmosphere.altitude < -1000 || m.atmosphere.altitude > 20000) e.fail("altitude must be within -1000 .. 20000 m (ISA)");
     e.finish();
 }
@@ -573,6 +574,25 @@ void readPart(Elem& e, const std::string& implicitParent, ModelDesc& model) {
             model.initial.angularVelocity = init->vec3("angular_velocity", kAngularRate, Vec3{});
             init->finish();
         }
+    }
+    for (auto& c : e.children("contact")) {
+        ContactDesc cd;
+        cd.sourceLine = c.line();
+        cd.name = c.attr("name");
+        cd.wheel = c.choice("type", {"wheel", "skid"}, std::string("wheel")) == "wheel";
+        cd.location = c.vec3("location", kLength, std::nullopt);
+        cd.stiffness = c.quantity("stiffness", dim(1, 0, -2, 0), std::nullopt, "normal stiffness, N/m");
+        cd.damping = c.quantity("damping", kForcePerVelocity, std::nullopt, "normal damping, N*s/m");
+        cd.friction = c.quantity("friction", kDimless, 0.5);
+        cd.rolling = c.quantity("rolling_friction", kDimless, 0.02);
+        cd.slipVelocity = c.quantity("slip_velocity", kVelocity, 0.05);
+        if (cd.stiffness <= 0) c.fail("stiffness must be positive");
+        if (cd.damping < 0 || cd.friction < 0 || cd.rolling < 0) c.fail("damping and friction must not be negative");
+        if (cd.slipVelocity <= 0) c.fail("slip_velocity must be positive");
+        for (auto& o : p.contacts)
+            if (o.name == cd.name) c.fail("duplicate contact name '" + cd.name + "'");
+        c.finish();
+        p.contacts.push_back(cd);
     }
     auto kids = e.children("part");
     e.finish();

@@ -82,6 +82,23 @@ struct RootInitial {
     Vec3 position, euler, velocity, angularVelocity;
 };
 
+/// A ground-contact point on a part (wheel or skid point). Ground is the
+/// plane z = groundLevel of the ground frame (NED, z down). Normal force
+/// max(0, k d + c d_dot) upwards, d the penetration; friction opposes the
+/// sliding velocity: regularised Coulomb mu Fn v / max(|v|, v_s); a wheel
+/// rolls along its part's x axis with a rolling coefficient instead.
+struct ContactDesc {
+    std::string name;
+    Vec3 location;            ///< in the part frame [m]
+    double stiffness = 0;     ///< [N/m]
+    double damping = 0;       ///< [N s/m]
+    double friction = 0.5;    ///< sliding / lateral coefficient [-]
+    double rolling = 0.02;    ///< wheel rolling coefficient [-]
+    bool wheel = true;
+    double slipVelocity = 0.05; ///< regularisation v_s [m/s]
+    int sourceLine = 0;
+};
+
 struct PartDesc {
     std::string name;
     std::string parent;          ///< "ground" for the root
@@ -93,6 +110,7 @@ struct PartDesc {
     int blade = -1;              ///< blade index 0..N-1 within the rotor, -1 if none
     int segment = -1;            ///< segment index along the blade, -1 if none
     bool featheringActive = true;
+    std::vector<ContactDesc> contacts;
     // where it came from, for error messages
     std::string sourceFile;
     int sourceLine = 0;
@@ -162,8 +180,10 @@ struct RotorAeroDesc {
     int manglerSquireTerms = 4;
 };
 
-/// Air: ISA at an altitude with a temperature offset, and a steady wind.
+/// Air: ISA at an altitude with a temperature offset, and a steady wind;
+/// the ground plane's height.
 struct AtmosphereDesc {
+    double groundLevel = 0;       ///< ground plane z in the ground frame (NED: 0 = sea level) [m]
     double altitude = 0;          ///< [m]
     double temperatureOffset = 0; ///< [K]
     Vec3 wind;                    ///< air velocity in ground (NED) [m/s]

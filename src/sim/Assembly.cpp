@@ -210,6 +210,7 @@ Assembly::Assembly(const ModelDesc& model, bool merge) : m_model(model), matter(
     addDriveForces(*this);
     addPitchLinkForces(*this);
     addRotorAerodynamics(*this);
+    addGroundContacts(*this);
     system.realizeTopology();
 }
 

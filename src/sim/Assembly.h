@@ -57,6 +57,13 @@ struct RotorRuntime {
     mutable double lastDriveTorque = 0;
 };
 
+struct ContactRuntime {
+    ContactDesc desc;
+    SimTK::MobilizedBodyIndex body;
+    SimTK::Vec3 p_BC;        ///< contact point in the body frame
+    std::string part;
+};
+/// Normal and friction force of one contact at a state, in ground [N].
 class Assembly {
 public:
     explicit Assembly(const ModelDesc& model, bool mergeCoincidentHinges = true);
@@ -78,6 +85,7 @@ public:
     std::vector<RotorRuntime> rotors;
     std::vector<PinRuntime> pins;
     std::vector<BuiltPart> parts; ///< parallel to m_model.parts
+    std::vector<ContactRuntime> contacts;
 
     SimTK::MultibodySystem system;
     SimTK::SimbodyMatterSubsystem matter;
@@ -98,6 +106,9 @@ SimTK::MassProperties toSimbody(const MassProperties& m);
 void addHingeForces(Assembly& a);
 void addDriveForces(Assembly& a);
 void addPitchLinkForces(Assembly& a);
+void addGroundContacts(Assembly& a);
+
+SimTK::Vec3 calcContactForce(const Assembly& a, const ContactRuntime& c, const SimTK::State& s);
 
 /// Commanded pitch and its derivative with respect to azimuth.
 inline void calcSwashplatePitch(const SwashplateControls& c, double psi, double& theta, double& dtheta) {

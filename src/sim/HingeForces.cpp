@@ -2,6 +2,8 @@
 // every sprung hinge (no Simbody force per hinge); one over every rotor drive.
 #include "sim/Assembly.h"
 
+#include "rotorsim/Error.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -142,7 +144,79 @@ private:
     const Assembly* m_a;
 };
 
+/// All ground contacts of the aircraft in one adapter.
+class GroundContactImpl : public Force::Custom::Implementation {
+public:
+    explicit GroundContactImpl(const Assembly* a) : m_a(a) {}
+    void calcForce(const State& s, Vector_<SpatialVec>& bodyForces, Vector_<SimTK::Vec3>&, Vector&) const override {
+        for (const auto& c : m_a->contacts) {
+            const SimTK::Vec3 F = calcContactForce(*m_a, c, s);
+            if (F != SimTK::Vec3(0)) m_a->matter.getMobilizedBody(c.body).applyForceToBodyPoint(s, c.p_BC, F, bodyForces);
+        }
+    }
+    Real calcPotentialEnergy(const State& s) const override {
+        double pe = 0;
+        for (const auto& c : m_a->contacts) {
+            const double d = m_a->matter.getMobilizedBody(c.body).findStationLocationInGround(s, c.p_BC)[2] -
+                             m_a->getModel().atmosphere.groundLevel;
+            if (d > 0) pe += 0.5 * c.desc.stiffness * d * d;
+        }
+        return pe;
+    }
+
+private:
+    const Assembly* m_a;
+};
+
 } // namespace
+
+SimTK::Vec3 calcContactForce(const Assembly& a, const ContactRuntime& c, const State& s) {
+    const auto& mb = a.matter.getMobilizedBody(c.body);
+    const SimTK::Vec3 p = mb.findStationLocationInGround(s, c.p_BC);
+    const double d = p[2] - a.getModel().atmosphere.groundLevel; // penetration (z down)
+    if (d <= 0) return SimTK::Vec3(0);
+    const SimTK::Vec3 v = mb.findStationVelocityInGround(s, c.p_BC);
+    const double fn = std::max(0.0, c.desc.stiffness * d + c.desc.damping * v[2]);
+    SimTK::Vec3 F(0, 0, -fn);
+    // friction in the ground plane
+    const SimTK::Vec3 vt(v[0], v[1], 0);
+    auto coulomb = [&](const SimTK::Vec3& dir, double mu) {
+        const double vd = dot(vt, dir);
+        return -mu * fn * vd / std::max(std::fabs(vd), c.desc.slipVelocity) * dir;
+    };
+    if (c.desc.wheel) {
+        // rolling along the part's x axis projected on the ground, side force across it
+        SimTK::Vec3 ex = mb.getBodyRotation(s).x();
+        ex[2] = 0;
+        const double n = ex.norm();
+        if (n > 1e-9) {
+            ex /= n;
+            const SimTK::Vec3 ey(-ex[1], ex[0], 0);
+            F += coulomb(ex, c.desc.rolling) + coulomb(ey, c.desc.friction);
+        }
+    } else {
+        const double vn = vt.norm();
+        if (vn > 0) F += -c.desc.friction * fn * vt / std::max(vn, c.desc.slipVelocity);
+    }
+    return F;
+}
+
+void addGroundContacts(Assembly& a) {
+    const auto& model = a.getModel();
+    for (size_t i = 0; i < model.parts.size(); ++i)
+        for (const auto& cd : model.parts[i].contacts) {
+            ContactRuntime c;
+            c.desc = cd;
+            c.body = a.parts[i].mobod;
+            c.p_BC = SimTK::Vec3(cd.location.x, cd.location.y, cd.location.z);
+            c.part = model.parts[i].name;
+            if (!a.parts[i].ownsBody)
+                throw ModelError(model.parts[i].sourceFile, cd.sourceLine, "contact",
+                                 "contact '" + cd.name + "' is on a massless hinge merged into another body: put it on a body part");
+            a.contacts.push_back(c);
+        }
+    if (!a.contacts.empty()) Force::Custom(a.forces, new GroundContactImpl(&a));
+}
 
 void addPitchLinkForces(Assembly& a) {
     bool any = false;

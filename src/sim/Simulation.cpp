@@ -138,6 +138,13 @@ struct Simulation::Impl {
                 });
             }
         }
+        for (const auto& c : asmb.contacts) {
+            const ContactRuntime* cp = &c;
+            const Assembly* ap = &asmb;
+            addChannel("contact_" + c.desc.name + "_load_N", [ap, cp](const State& s) {
+                return -calcContactForce(*ap, *cp, s)[2];
+            });
+        }
         for (size_t i = 0; i < model.parts.size(); ++i) {
             const auto& p = model.parts[i];
             if (!asmb.parts[i].isPin || p.role == HingeRole::Shaft || p.kind == PartKind::Hub) continue;
