@@ -28,6 +28,7 @@ add_library(rotorsim_aero OBJECT
   aero/Airfoil.cpp
   aero/BladeElement.cpp
   aero/Inflow.cpp
+  aero/BodyAero.cpp
 )
 target_include_directories(rotorsim_aero PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rotorsim_aero PUBLIC Eigen3::Eigen)
@@ -52,6 +53,7 @@ add_library(rotorsim SHARED
   src/sim/Recorder.cpp
   src/sim/RotorAero.cpp
   src/sim/RotorTest.cpp
+  src/sim/AirframeAero.cpp
   $<TARGET_OBJECTS:rotorsim_model>
   $<TARGET_OBJECTS:rotorsim_aero>
 )

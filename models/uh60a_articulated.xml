@@ -23,6 +23,42 @@
     <initial>
       <position value="0 0 -200" unit="m"/>
     </initial>
+    <!-- Fuselage aerodynamics, CR-166309 tables copied unchanged from ../shared/reference/uh60a
+         (uh60_aero_fuselage_alfwf.csv, _psiwf.csv), at the aerodynamic reference point SL 8.78 /
+         WL 5.94 m (DATASHEET 14). Units: the transcription labels the "/q" tables m^2 and m^3, but
+         the magnitudes are CR-166309's ft^2 / ft^3: D/q = 23.58 at alpha = 0 read as m^2 would be
+         ~86 kN of drag at 150 kt, more than the aircraft weighs; as ft^2 it is 2.19 m^2, a plausible
+         flat-plate area (reference README item 4). We read them as ft^2 and ft^3. psiwf is indexed
+         by the wind-tunnel yaw angle psi = -beta. The tables cover alpha, psi = -90..90 deg and are
+         held at their end values beyond (reversed flow is therefore approximate). -->
+    <aero_body name="fuselage">
+      <location value="0.31 0 0.44" unit="m"/>
+      <table coefficient="drag" variable="alpha" file="uh60_aero_fuselage_alfwf.csv" x_unit="deg" y_unit="ft^2" y_column="2"/>
+      <table coefficient="lift" variable="alpha" file="uh60_aero_fuselage_alfwf.csv" x_unit="deg" y_unit="ft^2" y_column="3"/>
+      <table coefficient="pitch" variable="alpha" file="uh60_aero_fuselage_alfwf.csv" x_unit="deg" y_unit="ft^3" y_column="4"/>
+      <table coefficient="side" variable="yaw_angle" file="uh60_aero_fuselage_psiwf.csv" x_unit="deg" y_unit="ft^2" y_column="2"/>
+      <table coefficient="roll" variable="yaw_angle" file="uh60_aero_fuselage_psiwf.csv" x_unit="deg" y_unit="ft^3" y_column="3"/>
+      <table coefficient="yaw" variable="yaw_angle" file="uh60_aero_fuselage_psiwf.csv" x_unit="deg" y_unit="ft^3" y_column="4"/>
+      <table coefficient="drag" variable="yaw_angle" file="uh60_aero_fuselage_psiwf.csv" x_unit="deg" y_unit="ft^2" y_column="5"/>
+    </aero_body>
+    <!-- Horizontal tail (stabilator) at SL 17.79 / WL 6.20, 4.18 m^2; vertical tail at SL 17.65 /
+         WL 6.93, 3.00 m^2 (CR-166309, DATASHEET 9 and 14). The tables' "C_X" and "C_Z" are drag and
+         lift (reference README item 3); the tail areas as reference areas are our assumption (the
+         transcription states none). The fin's C_Y is positive for positive sideslip, i.e. towards
+         port (a restoring fin force): entered with scale -1 for body y to starboard. No rotor-wash
+         or fuselage interference yet (a later issue). -->
+    <aero_body name="tailplane">
+      <location value="-8.70 0 0.18" unit="m"/>
+      <reference_area value="4.18" unit="m^2"/>
+      <table coefficient="drag" variable="alpha" file="uh60_aero_stab_h.csv" x_unit="deg" y_column="2"/>
+      <table coefficient="lift" variable="alpha" file="uh60_aero_stab_h.csv" x_unit="deg" y_column="3"/>
+    </aero_body>
+    <aero_body name="fin">
+      <location value="-8.56 0 -0.55" unit="m"/>
+      <reference_area value="3.00" unit="m^2"/>
+      <table coefficient="drag" variable="beta" file="uh60_aero_stab_v.csv" x_unit="deg" y_column="2"/>
+      <table coefficient="side" variable="beta" file="uh60_aero_stab_v.csv" x_unit="deg" y_column="3" scale="-1"/>
+    </aero_body>
   </part>
 
   <rotor name="main" parent="fuselage" blades="4" direction="ccw">

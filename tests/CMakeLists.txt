@@ -18,6 +18,7 @@ set(ROTORSIM_TESTS
   test_inflow
   test_airfoil
   test_ground
+  test_body_aero
 )
 foreach(t ${ROTORSIM_TESTS})
   add_executable(${t} ${t}.cpp)

@@ -31,6 +31,7 @@ void checkConservation(rotorsim::ModelDesc model, double duration, double dt, co
             p.role != rotorsim::HingeRole::Pitch)
             p.joint.initialAngle += 0.02 * (1 + (p.blade % 3));
     }
+    for (auto& p : model.parts) p.aeroBodies.clear(); // vacuum: the structure alone
     model.initial.angularVelocity = {0.05, -0.03, 0.02};
     rotorsim::SimulationOptions opts;
     opts.dt = dt;

@@ -20,7 +20,7 @@ TEST_P(ShippedModel, AssemblesAndRuns) {
     sim.advanceTo(0.5);
     EXPECT_NEAR(sim.getTime(), 0.5, 1e-9);
     for (double v : sim.getChannels()) EXPECT_TRUE(std::isfinite(v));
-    static const std::regex unit(R"re(.*_(s|m|m_s|deg|deg_s|rad_s|rpm|revs|N_m|N|1)$)re");
+    static const std::regex unit(R"re(.*_(s|m|m_s|deg|deg_s|rad_s|rpm|revs|N_m|N|Pa|1)$)re");
     for (const auto& n : sim.getChannelNames()) EXPECT_TRUE(std::regex_match(n, unit)) << n << " names no unit";
     // free fall under gravity with nothing else acting on the aircraft as a whole
     bool aero = false;

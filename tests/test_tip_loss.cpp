@@ -26,6 +26,7 @@ TipRun fly(bool loseTipCap) {
         r.aero.enabled = false;                              // vacuum: the imbalance alone
         r.controls = {};
     }
+    for (auto& p : model.parts) p.aeroBodies.clear(); // vacuum: the structure alone
     rotorsim::Simulation sim(model);
     sim.advanceTo(0.5);
     const std::string blade = "main_b1_pitch"; // the part that carries blade 1

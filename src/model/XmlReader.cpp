@@ -246,7 +246,14 @@ Table1 readTable(Elem& e, const Dim& xDim, const Dim& yDim) {
             e.fail(std::string(attrName) + " '" + *u + "' is " + describe(p.dim) + ", expected " + describe(d));
         return p.scale;
     };
-    const double sx = parseScale("x_unit", xDim), sy = parseScale("y_unit", yDim);
+    const double sx = parseScale("x_unit", xDim);
+    double sy = parseScale("y_unit", yDim);
+    if (auto k = e.optAttr("scale")) {
+        char* end = nullptr;
+        const double v = std::strtod(k->c_str(), &end);
+        if (k->empty() || *end != '\0' || !std::isfinite(v)) e.fail("attribute 'scale' = '" + *k + "' is not a finite number");
+        sy *= v;
+    }
     const int xcol = e.intAttr("x_column", 1), ycol = e.intAttr("y_column", 2);
     auto rows = readCsv(e.resolvePath(file), e.ctx().file, e.line(), e.name());
     Table1 t;
@@ -526,6 +533,55 @@ HingeRole roleFromString(Elem& e, const std::string& s) {
     return it->second;
 }
 
+AeroBodyDesc readAeroBody(Elem& e) {
+    AeroBodyDesc b;
+    b.sourceLine = e.line();
+    b.name = e.attr("name");
+    b.location = e.vec3("location", kLength, std::nullopt);
+    b.orientation = e.vec3("orientation", kAngle, Vec3{});
+    auto area = e.optQuantity("reference_area", dim(0, 2, 0, 0));
+    auto len = e.optQuantity("reference_length", kLength);
+    b.area = area ? *area : 1.0;
+    b.length = len ? *len : 1.0;
+    if (b.area <= 0 || b.length <= 0) e.fail("reference_area and reference_length must be positive");
+    static const std::vector<std::string> coeffs = {"drag", "side", "lift", "roll", "pitch", "yaw"};
+    for (auto& t : e.children("table")) {
+        AeroBodyDesc::Table tb;
+        const std::string c = t.choice("coefficient", coeffs, std::nullopt);
+        tb.coefficient = static_cast<int>(std::find(coeffs.begin(), coeffs.end(), c) - coeffs.begin());
+        const std::string v = t.choice("variable", {"alpha", "beta", "yaw_angle"}, std::nullopt);
+        tb.beta = v != "alpha";
+        // the value: a coefficient with reference_area/length, or a dimensional "/q" table without
+        const bool moment = tb.coefficient >= 3;
+        const Dim dimensional = moment ? dim(0, 3, 0, 0) : dim(0, 2, 0, 0);
+        Dim yDim = kDimless;
+        if (auto yu = t.optAttr("y_unit")) {
+            Parsed p;
+            std::string why;
+            if (!parseUnit(*yu, p, why)) t.fail("bad unit in 'y_unit': " + why);
+            if (p.dim != kDimless && p.dim != dimensional)
+                t.fail("y_unit '" + *yu + "' is " + describe(p.dim) + ", expected a coefficient (1) or " + describe(dimensional));
+            yDim = p.dim;
+        }
+        if (yDim != kDimless && (area || len))
+            t.fail("a dimensional (\"/q\") table cannot be combined with reference_area / reference_length");
+        Table1 raw = readTable(t, kAngle, yDim);
+        tb.x = raw.x;
+        tb.y = raw.y;
+        if (v == "yaw_angle") { // psi = -beta
+            std::vector<double> x, y;
+            for (size_t i = raw.x.size(); i-- > 0;) { x.push_back(-raw.x[i]); y.push_back(raw.y[i]); }
+            tb.x = x;
+            tb.y = y;
+        }
+        t.finish();
+        b.tables.push_back(tb);
+    }
+    if (b.tables.empty()) e.fail("missing <table>: an aero_body needs at least one coefficient table");
+    e.finish();
+    return b;
+}
+
 void readPart(Elem& e, const std::string& implicitParent, ModelDesc& model) {
     PartDesc p;
     p.sourceFile = e.ctx().file;
@@ -594,6 +650,7 @@ void readPart(Elem& e, const std::string& implicitParent, ModelDesc& model) {
         c.finish();
         p.contacts.push_back(cd);
     }
+    for (auto& ab : e.children("aero_body")) p.aeroBodies.push_back(readAeroBody(ab));
     auto kids = e.children("part");
     e.finish();
     model.parts.push_back(p);

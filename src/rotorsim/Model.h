@@ -99,6 +99,22 @@ struct ContactDesc {
     int sourceLine = 0;
 };
 
+/// Airframe aerodynamic surface (fuselage, tailplane, fin): tables of drag,
+/// side force, lift (wind axes) and roll, pitch, yaw moments (surface axes)
+/// vs alpha or beta at the local flow; see aero/BodyAero.h.
+struct AeroBodyDesc {
+    std::string name;
+    Vec3 location, orientation; ///< surface frame in the part frame [m], [rad]
+    double area = 1, length = 1; ///< reference area [m^2] and length [m]; 1 for "/q" tables
+    struct Table {
+        int coefficient = 0;      ///< 0 drag, 1 side, 2 lift, 3 roll, 4 pitch, 5 yaw
+        bool beta = false;        ///< false: vs alpha, true: vs beta
+        std::vector<double> x, y; ///< x [rad]; y coefficient (or m^2 / m^3 for "/q" tables)
+    };
+    std::vector<Table> tables;
+    int sourceLine = 0;
+};
+
 struct PartDesc {
     std::string name;
     std::string parent;          ///< "ground" for the root
@@ -111,6 +127,7 @@ struct PartDesc {
     int segment = -1;            ///< segment index along the blade, -1 if none
     bool featheringActive = true;
     std::vector<ContactDesc> contacts;
+    std::vector<AeroBodyDesc> aeroBodies;
     // where it came from, for error messages
     std::string sourceFile;
     int sourceLine = 0;

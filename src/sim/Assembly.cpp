@@ -211,6 +211,7 @@ Assembly::Assembly(const ModelDesc& model, bool merge) : m_model(model), matter(
     addPitchLinkForces(*this);
     addRotorAerodynamics(*this);
     addGroundContacts(*this);
+    addAirframeAerodynamics(*this);
     system.realizeTopology();
 }
 

@@ -12,6 +12,8 @@
 namespace rotorsim {
 
 struct RotorAeroRuntime;
+struct AeroBodyRuntime;
+namespace aero { struct BodyAeroLoads; }
 
 /// Where a part lives in the Simbody tree. Coincident pins (massless parts
 /// with one child at the same point) share one Universal or Gimbal mobilizer;
@@ -86,6 +88,7 @@ public:
     std::vector<PinRuntime> pins;
     std::vector<BuiltPart> parts; ///< parallel to m_model.parts
     std::vector<ContactRuntime> contacts;
+    std::vector<std::shared_ptr<AeroBodyRuntime>> airframe;
 
     SimTK::MultibodySystem system;
     SimTK::SimbodyMatterSubsystem matter;
@@ -107,6 +110,10 @@ void addHingeForces(Assembly& a);
 void addDriveForces(Assembly& a);
 void addPitchLinkForces(Assembly& a);
 void addGroundContacts(Assembly& a);
+void addAirframeAerodynamics(Assembly& a);
+/// Force and moment of one airframe surface at a state, in ground (force at its point).
+std::pair<SimTK::Vec3, SimTK::Vec3> calcAeroBodyLoads(const Assembly& a, const AeroBodyRuntime& b, const SimTK::State& s,
+                                                      aero::BodyAeroLoads* out = nullptr);
 
 SimTK::Vec3 calcContactForce(const Assembly& a, const ContactRuntime& c, const SimTK::State& s);
 

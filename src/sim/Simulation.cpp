@@ -4,6 +4,7 @@
 #include "sim/Assembly.h"
 #include "sim/Integrators.h"
 #include "sim/Recorder.h"
+#include "sim/AirframeAero.h"
 #include "sim/RotorAero.h"
 
 #include <algorithm>
@@ -137,6 +138,32 @@ struct Simulation::Impl {
                     return calcTipFlap(*ap, *rp, s, k) * kRad2Deg;
                 });
             }
+        }
+        for (const auto& b : asmb.airframe) {
+            const Assembly* ap = &asmb;
+            const AeroBodyRuntime* bp = b.get();
+            auto ch = [ap, bp](int which) {
+                return [ap, bp, which](const State& s) {
+                    aero::BodyAeroLoads L;
+                    calcAeroBodyLoads(*ap, *bp, s, &L);
+                    switch (which) {
+                    case 0: return L.alpha * kRad2Deg;
+                    case 1: return L.beta * kRad2Deg;
+                    case 2: return L.q;
+                    default: return which < 6 ? L.force[which - 3] : L.moment[which - 6];
+                    }
+                };
+            };
+            const std::string n = "aero_" + b_name(*b);
+            addChannel(n + "_alpha_deg", ch(0));
+            addChannel(n + "_beta_deg", ch(1));
+            addChannel(n + "_q_Pa", ch(2));
+            addChannel(n + "_fx_N", ch(3));
+            addChannel(n + "_fy_N", ch(4));
+            addChannel(n + "_fz_N", ch(5));
+            addChannel(n + "_mx_N_m", ch(6));
+            addChannel(n + "_my_N_m", ch(7));
+            addChannel(n + "_mz_N_m", ch(8));
         }
         for (const auto& c : asmb.contacts) {
             const ContactRuntime* cp = &c;

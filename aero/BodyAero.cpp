@@ -1,0 +1,47 @@
+#include "aero/BodyAero.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace rotorsim::aero {
+
+double BodyTable::eval(double v) const {
+    if (x.empty()) return 0;
+    if (v <= x.front()) return y.front();
+    if (v >= x.back()) return y.back();
+    const size_t i = static_cast<size_t>(std::upper_bound(x.begin(), x.end(), v) - x.begin());
+    const double f = (v - x[i - 1]) / (x[i] - x[i - 1]);
+    return y[i - 1] + f * (y[i] - y[i - 1]);
+}
+
+std::array<double, 6> BodyAero::calcCoefficients(double alpha, double beta) const {
+    std::array<double, 6> c{};
+    for (const auto& t : m_tables) c[static_cast<int>(t.coefficient)] += t.eval(t.variable == BodyVariable::Alpha ? alpha : beta);
+    return c;
+}
+
+BodyAeroLoads BodyAero::calc(double u, double v, double w, double rho) const {
+    BodyAeroLoads out;
+    const double V2 = u * u + v * v + w * w;
+    if (V2 <= 0) return out;
+    const double V = std::sqrt(V2);
+    out.alpha = std::atan2(w, u);
+    out.beta = std::atan2(v, std::sqrt(u * u + w * w));
+    out.q = 0.5 * rho * V2;
+    const auto c = calcCoefficients(out.alpha, out.beta);
+    const double qS = out.q * m_area, qSl = qS * m_length;
+    // wind axes in surface axes: drag along -(u, v, w)/V, the way the air moves past the surface
+    const double ex = -u / V, ey = -v / V, ez = -w / V;
+    const double cb = std::cos(out.beta), sa = std::sin(out.alpha), ca = std::cos(out.alpha);
+    const double sb = std::sin(out.beta);
+    // lift: normal to the air direction in the x-z plane, "up" (-z) for positive alpha
+    const double lx = sa, lz = -ca;
+    // side: normal to drag and lift, along +y for positive beta at zero alpha
+    const double yx = -ca * sb, yy = cb, yz = -sa * sb;
+    out.force = {qS * (c[0] * ex + c[2] * lx + c[1] * yx), qS * (c[0] * ey + c[1] * yy),
+                 qS * (c[0] * ez + c[2] * lz + c[1] * yz)};
+    out.moment = {qSl * c[3], qSl * c[4], qSl * c[5]};
+    return out;
+}
+
+} // namespace rotorsim::aero

@@ -1,0 +1,17 @@
+// Airframe aerodynamics runtime (private, Simbody).
+#pragma once
+#include "aero/BodyAero.h"
+#include "sim/Assembly.h"
+
+namespace rotorsim {
+
+struct AeroBodyRuntime {
+    std::string name;
+    aero::BodyAero model;
+    SimTK::MobilizedBodyIndex body;
+    SimTK::Transform X_BS; ///< surface frame in the body frame
+};
+
+inline const std::string& b_name(const AeroBodyRuntime& b) { return b.name; }
+
+} // namespace rotorsim

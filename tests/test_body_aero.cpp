@@ -1,0 +1,118 @@
+// Airframe aerodynamics component: forces equal the table coefficients times
+// the local dynamic pressure, resolved in wind axes, at several attitudes
+// including reversed flow at 180 deg.
+#include "TestUtil.h"
+#include "aero/BodyAero.h"
+
+#include <gtest/gtest.h>
+
+#include <map>
+
+namespace {
+
+using namespace rotorsim::aero;
+
+BodyAero makeBody() {
+    // drag rises with |alpha|, lift ~ sin 2 alpha, pitching moment ~ alpha; side force ~ -beta
+    std::vector<BodyTable> t;
+    auto tab = [&](BodyCoefficient c, BodyVariable v, std::vector<double> xd, std::vector<double> y) {
+        BodyTable b;
+        b.coefficient = c;
+        b.variable = v;
+        for (double d : xd) b.x.push_back(d * rt::kPi / 180);
+        b.y = y;
+        t.push_back(b);
+    };
+    tab(BodyCoefficient::Drag, BodyVariable::Alpha, {-180, -90, 0, 90, 180}, {0.6, 1.5, 0.5, 1.5, 0.6});
+    tab(BodyCoefficient::Lift, BodyVariable::Alpha, {-180, -135, -90, -45, 0, 45, 90, 135, 180}, {0, 0.4, 0, -0.4, 0, 0.4, 0, -0.4, 0});
+    tab(BodyCoefficient::Pitch, BodyVariable::Alpha, {-180, 0, 180}, {-0.2, 0, 0.2});
+    tab(BodyCoefficient::Side, BodyVariable::Beta, {-90, 0, 90}, {0.8, 0, -0.8});
+    tab(BodyCoefficient::Yaw, BodyVariable::Beta, {-90, 0, 90}, {-0.1, 0, 0.1});
+    tab(BodyCoefficient::Drag, BodyVariable::Beta, {-90, 0, 90}, {0.3, 0, 0.3}); // increment with sideslip
+    return BodyAero(t, 2.0, 3.0);
+}
+
+TEST(BodyAero, ForcesAreCoefficientsTimesDynamicPressureInWindAxes) {
+    const BodyAero b = makeBody();
+    const double rho = 1.1, V = 40;
+    for (double aDeg : {0.0, 10.0, -30.0, 90.0, 170.0, 180.0, -135.0}) {
+        for (double bDeg : {0.0, 15.0, -40.0}) {
+            const double a = aDeg * rt::kPi / 180, be = bDeg * rt::kPi / 180;
+            // body velocity relative to the air from alpha and beta
+            const double u = V * std::cos(a) * std::cos(be), v = V * std::sin(be), w = V * std::sin(a) * std::cos(be);
+            const auto L = b.calc(u, v, w, rho);
+            const auto c = b.calcCoefficients(a, be);
+            const double qS = 0.5 * rho * V * V * 2.0;
+            // project the force on the wind axes: drag along -V, lift (sin a, 0, -cos a), side y_w
+            const double Fd = -(L.force[0] * u + L.force[1] * v + L.force[2] * w) / V;
+            const double Fl = L.force[0] * std::sin(a) - L.force[2] * std::cos(a);
+            const double Fy = -L.force[0] * std::cos(a) * std::sin(be) + L.force[1] * std::cos(be) -
+                              L.force[2] * std::sin(a) * std::sin(be);
+            EXPECT_NEAR(Fd, qS * c[0], 1e-9 * qS) << aDeg << " " << bDeg;
+            EXPECT_NEAR(Fl, qS * c[2], 1e-9 * qS) << aDeg << " " << bDeg;
+            EXPECT_NEAR(Fy, qS * c[1], 1e-9 * qS) << aDeg << " " << bDeg;
+            EXPECT_NEAR(L.moment[1], qS * 3.0 * c[4], 1e-9 * qS);
+            EXPECT_NEAR(L.moment[2], qS * 3.0 * c[5], 1e-9 * qS);
+            EXPECT_NEAR(L.alpha, rotorsim::aero::BodyTable{}.eval(0) + (aDeg == 180.0 ? rt::kPi : a), 1e-12);
+        }
+    }
+    // reversed flow: flying backwards (alpha = 180), drag acts forward (along +x)
+    const auto back = b.calc(-30, 0, 0, rho);
+    EXPECT_NEAR(back.force[0], 0.5 * rho * 900 * 2.0 * 0.6, 1e-9);
+    EXPECT_NEAR(back.force[2], 0, 1e-9);
+    // forward flight at zero incidence: pure drag, backwards
+    const auto fwd = b.calc(30, 0, 0, rho);
+    EXPECT_NEAR(fwd.force[0], -0.5 * rho * 900 * 2.0 * 0.5, 1e-9);
+}
+
+} // namespace
+
+#include "rotorsim/Model.h"
+#include "rotorsim/Simulation.h"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace {
+
+// A free body (no gravity) in a wind, pitched to an attitude: the airframe
+// adapter's forces equal q S C from the tables, and the body accelerates at F/m.
+TEST(AirframeAdapter, ForcesFromTablesAtAttitudesIncludingReversedFlow) {
+    const std::string csv = (std::filesystem::temp_directory_path() / "rotorsim_body_drag.csv").string();
+    {
+        std::ofstream f(csv);
+        f << "-180,0.6,0\n-90,1.5,0\n0,0.5,0\n30,0.8,0.9\n90,1.5,0\n150,0.7,-0.5\n180,0.6,0\n";
+    }
+    const double V = 30, m = 1000, S = 2.5, rho = 1.225;
+    for (double thetaDeg : {0.0, 30.0, 150.0, 180.0}) {
+        std::ostringstream x;
+        x << R"(<rotorsim name="b" version="1"><simulation><gravity value="0"/><dt value="0.0001"/></simulation>
+          <atmosphere><wind value=")" << -V << R"( 0 0"/></atmosphere>
+          <part name="body" parent="ground"><joint type="free"/><mass value=")" << m << R"("/><inertia value="100 100 100"/>
+            <initial><attitude value="0 )" << thetaDeg << R"( 0" unit="deg"/></initial>
+            <aero_body name="hull"><location value="0 0 0"/><reference_area value=")" << S << R"("/>
+              <table coefficient="drag" variable="alpha" file=")" << csv << R"(" x_unit="deg" y_column="2"/>
+              <table coefficient="lift" variable="alpha" file=")" << csv << R"(" x_unit="deg" y_column="3"/>
+            </aero_body></part></rotorsim>)";
+        auto model = rotorsim::loadModelFromString(x.str(), "body.xml");
+        rotorsim::Simulation sim(model);
+        const double a = thetaDeg * rt::kPi / 180;
+        const double alphaDeg = sim.getChannel("aero_hull_alpha_deg"); // +180 and -180 are the same flow
+        EXPECT_NEAR(thetaDeg == 180.0 ? std::fabs(alphaDeg) : alphaDeg, thetaDeg, 1e-9);
+        // expected drag and lift from the table rows (alpha exactly on a breakpoint)
+        const std::map<double, std::pair<double, double>> rows = {{0, {0.5, 0}}, {30, {0.8, 0.9}}, {150, {0.7, -0.5}}, {180, {0.6, 0}}};
+        const auto [cd, cl] = rows.at(thetaDeg);
+        const double qS = 0.5 * rho * V * V * S;
+        const double fx = sim.getChannel("aero_hull_fx_N"), fz = sim.getChannel("aero_hull_fz_N");
+        // body moving forward horizontally: u = V cos a, w = V sin a; drag along -(u, w)/V, lift (sin a, -cos a)
+        EXPECT_NEAR(fx, qS * (-cd * std::cos(a) + cl * std::sin(a)), 1e-6 * qS) << thetaDeg;
+        EXPECT_NEAR(fz, qS * (-cd * std::sin(a) - cl * std::cos(a)), 1e-6 * qS) << thetaDeg;
+        // the force is applied: ground-frame horizontal acceleration = drag / m, backwards
+        sim.step();
+        const double an = sim.getChannel("vn_m_s") / sim.getTime();
+        EXPECT_NEAR(an, -qS * cd / m, 1e-3 * qS * cd / m) << thetaDeg;
+    }
+}
+
+} // namespace
