@@ -157,3 +157,56 @@ TEST(Annulus, HoverMatchesBladeElementMomentumTheory) {
 }
 
 } // namespace
+
+namespace {
+
+// Ground effect, Cheeseman & Bennett: in hover the induced velocity at the
+// blades is k = 1 - (R/4z)^2 times the out-of-ground-effect value, and the
+// thrust at fixed pitch rises as the rotor comes down.
+TEST(GroundEffect, CheesemanBennettRatioAtHeights) {
+    std::string xml = hoverRotor("uniform");
+    xml.insert(xml.find("</aerodynamics>"), "<ground_effect model=\"cheeseman_bennett\"/>");
+    auto m = rotorsim::loadModelFromString(xml, "ge.xml");
+    rotorsim::RotorTestOptions o;
+    o.collective = 8 * rt::kPi / 180;
+    o.tolerance = 1e-7;
+    const double ctOge = rotorsim::runRotorTest(m, o).CT;
+    double prevCT = ctOge;
+    for (double hR : {2.0, 1.0, 0.5}) {
+        o.height = hR * kR;
+        const auto r = rotorsim::runRotorTest(m, o);
+        const double k = 1 - std::pow(1 / (4 * hR), 2);
+        // closed form: the blades see k lambda, the state lambda = sqrt(CT/2) balances the thrust:
+        //   CT = (sigma a / 2)(theta/3 - k sqrt(CT/2) / 2)
+        const double sa = 4 * kChord / (rt::kPi * kR) * kA, th = 8 * rt::kPi / 180;
+        double CT = 0.005;
+        for (int i = 0; i < 200; ++i) CT = 0.5 * sa * (th / 3 - 0.5 * k * std::sqrt(CT / 2));
+        std::printf("[ measured ] h/R %.1f: CT %.6f vs closed form %.6f (%+.3f %%), OGE %.6f\n", hR, r.CT, CT,
+                    100 * (r.CT / CT - 1), ctOge);
+        EXPECT_TRUE(r.converged);
+        EXPECT_NEAR(r.CT / CT, 1, 0.01); // as the hover closed form (1 %)
+        EXPECT_GT(r.CT, prevCT); // more thrust closer to the ground
+        prevCT = r.CT;
+    }
+}
+
+TEST(GroundEffect, FactorChannelEqualsModel) {
+    std::string xml = hoverRotor("uniform");
+    xml.insert(xml.find("</aerodynamics>"), "<ground_effect model=\"cheeseman_bennett\"/>");
+    for (double hR : {0.5, 1.0, 2.0}) {
+        std::string x = xml;
+        std::ostringstream gl;
+        gl << "<atmosphere><ground_level value=\"" << hR * kR << "\"/></atmosphere>";
+        x.insert(x.find("<part"), gl.str());
+        auto m = rotorsim::loadModelFromString(x, "ge.xml");
+        rotorsim::Simulation sim(m);
+        sim.advanceTo(0.5);
+        const double k = 1 - std::pow(1 / (4 * hR), 2); // hover: mu = 0
+        std::printf("[ measured ] h/R %.1f: ground-effect factor %.6f vs 1 - (R/4z)^2 = %.6f\n", hR,
+                    sim.getChannel("main_ground_effect_1"), k);
+        EXPECT_NEAR(sim.getChannel("main_ground_effect_1"), k, 1e-12);
+        EXPECT_NEAR(sim.getChannel("main_height_m"), hR * kR, 1e-9);
+    }
+}
+
+} // namespace

@@ -95,6 +95,8 @@ int main(int argc, char** argv) {
     rotor->add_option("--inflow", inflowKind, "none, uniform, mangler_squire, pitt_peters or annulus (default: the model's)");
     rotor->add_option("--dt", dt, "step [s] (default: the model's, at most 2 deg of azimuth)");
     rotor->add_flag("--gravity", gravityOn, "apply gravity to the blades");
+    double height = -1;
+    rotor->add_option("--height-m", height, "hub height above the ground [m] (default: out of ground effect)");
     rotor->add_flag("--json", json, "print one JSON object");
 
     try {
@@ -127,6 +129,7 @@ int main(int argc, char** argv) {
             o.windSpeed = speed;
             o.shaftAngle = shaft * kDeg;
             o.gravity = gravityOn;
+            o.height = height;
             o.dt = dt;
             if (!inflowKind.empty()) {
                 if (inflowKind == "none") o.inflow = static_cast<int>(rotorsim::InflowModel::None);

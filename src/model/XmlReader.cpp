@@ -503,6 +503,13 @@ void readAero(Elem& e, RotorAeroDesc& a) {
         if (a.manglerSquireTerms < 0 || a.manglerSquireTerms > 40) in->fail("terms must be 0..40");
         in->finish();
     }
+    if (auto ge = e.child("ground_effect")) {
+        ge->choice("model", {"cheeseman_bennett"}, std::nullopt);
+        a.groundEffect = true;
+        a.groundEffectLimit = ge->quantity("limit", kDimless, 0.5);
+        if (a.groundEffectLimit <= 0 || a.groundEffectLimit >= 1) ge->fail("limit of (R/4z)^2 must be in (0, 1)");
+        ge->finish();
+    }
     // the spans must cover the aerodynamic blade
     for (double r = a.rootCutout; r <= 1; r += 0.01) {
         bool covered = false;

@@ -195,6 +195,11 @@ struct RotorAeroDesc {
     double tipLossFactor = 0.97; ///< B: no lift outboard of B R
     InflowModel inflow = InflowModel::Uniform;
     int manglerSquireTerms = 4;
+    /// Ground effect on the induced velocity the blades see [Cheeseman & Bennett, ARC R&M 3021, 1955]:
+    /// k = 1 - (R / 4z)^2 / (1 + (mu / lambda_i)^2), z the hub height above the ground plane,
+    /// (R / 4z)^2 limited to groundEffectLimit (the formula is singular at z = R/4).
+    bool groundEffect = false;
+    double groundEffectLimit = 0.5;
 };
 
 /// Air: ISA at an altitude with a temperature offset, and a steady wind;

@@ -22,6 +22,7 @@ struct RotorTestOptions {
     double shaftAngle = 0;        ///< shaft angle of attack, aft tilt positive [rad]
     int inflow = -1;              ///< an InflowModel to use instead of the model's; -1 keeps it
     bool gravity = false;         ///< apply the model's gravity to the blades
+    double height = -1;           ///< hub height above the ground [m]; < 0: far from any ground
     double dt = 0;                ///< 0: the model's step, at most 2 deg of azimuth
     int maxRevolutions = 120;
     double tolerance = 1e-4;      ///< relative change of CT, and [rad] change of flapping, between revolutions

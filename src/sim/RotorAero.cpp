@@ -278,6 +278,14 @@ RotorLoadsNow calcRotorAero(const Assembly& a, const RotorRuntime& rt, const Sta
     L.lambdaS = lamS;
     L.lambdaC = lamC;
     const double alphaDisc = std::atan2(L.lambdaClimb + lam0, L.mu); // 90 deg in hover
+    // ground effect on the induced velocity seen at the blades
+    L.height = a.getModel().atmosphere.groundLevel - X_GS.p()[2];
+    if (ar.desc.groundEffect && L.height > 0) {
+        const double g = std::min(std::pow(ar.radius / (4 * L.height), 2), ar.desc.groundEffectLimit);
+        const double ml = std::fabs(lam0) > 1e-9 ? L.mu / lam0 : 1e9;
+        L.groundEffect = 1 - g / (1 + ml * ml);
+    }
+    const double kG = L.groundEffect;
     const int msTerms = ar.desc.manglerSquireTerms;
     const double rho = ar.air.density;
     const double norm = rho * ar.area * OR * OR;
@@ -324,7 +332,7 @@ RotorLoadsNow calcRotorAero(const Assembly& a, const RotorRuntime& rt, const Sta
         case InflowModel::PittPeters: lambdaI = lam0 + rbar * (lamS * sW + lamC * cW); break;
         case InflowModel::Annulus: lambdaI = s.getZ(a.inflowSubsystem)[ar.zStart + k]; break;
         }
-        const SimTK::Vec3 airG = ar.wind - lambdaI * OR * zS;
+        const SimTK::Vec3 airG = ar.wind - kG * lambdaI * OR * zS;
         const SimTK::Vec3 wG = airG - vG;
         const SimTK::Vec3 wB = ~X_GB.R() * wG;
         // body axes: x radial, z up the shaft, leading edge along dir * y

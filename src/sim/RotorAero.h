@@ -31,6 +31,8 @@ struct RotorLoadsNow {
     double mu = 0, lambdaClimb = 0, omega = 0;
     double psiDownwind = 0;                    ///< azimuth of the downwind direction [rad]
     double lambda0 = 0, lambdaS = 0, lambdaC = 0;
+    double groundEffect = 1;       ///< factor on the induced velocity at the blades
+    double height = 0;             ///< hub above the ground plane [m]
     std::vector<double> annulusC;  ///< annulus model: thrust of each annulus over its area, rho (Omega R)^2 units
     std::vector<double> annulusF;  ///< annulus model: Prandtl factor of each annulus (blade mean)
 };

@@ -28,6 +28,7 @@ RotorTestResult runRotorTest(const ModelDesc& model, const RotorTestOptions& o) 
     stand.settings.gravity = o.gravity ? model.settings.gravity : 0.0;
     stand.atmosphere = model.atmosphere;
     stand.atmosphere.wind = {-o.windSpeed, 0, 0}; // air moving aft past the stand
+    stand.atmosphere.groundLevel = o.height >= 0 ? o.height : 1e9; // hub at z = 0
     PartDesc mount;
     mount.name = "test_stand";
     mount.parent = "ground";

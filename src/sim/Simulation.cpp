@@ -128,6 +128,10 @@ struct Simulation::Impl {
             addChannel(n + "_aero_torque_N_m", load(&RotorLoadsNow::torque));
             addChannel(n + "_CT_1", load(&RotorLoadsNow::CT));
             addChannel(n + "_mu_1", load(&RotorLoadsNow::mu));
+            if (r.aero->desc.groundEffect) {
+                addChannel(n + "_ground_effect_1", load(&RotorLoadsNow::groundEffect));
+                addChannel(n + "_height_m", load(&RotorLoadsNow::height));
+            }
             if (r.aero->nStates >= 1) addChannel(n + "_lambda0_1", load(&RotorLoadsNow::lambda0));
             if (r.aero->nStates == 3) {
                 addChannel(n + "_lambda_s_1", load(&RotorLoadsNow::lambdaS));
