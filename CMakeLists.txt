@@ -29,6 +29,7 @@ add_library(rotorsim_aero OBJECT
   aero/BladeElement.cpp
   aero/Inflow.cpp
   aero/BodyAero.cpp
+  aero/Turbulence.cpp
 )
 target_include_directories(rotorsim_aero PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rotorsim_aero PUBLIC Eigen3::Eigen)

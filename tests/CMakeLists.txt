@@ -19,6 +19,7 @@ set(ROTORSIM_TESTS
   test_airfoil
   test_ground
   test_body_aero
+  test_turbulence
 )
 foreach(t ${ROTORSIM_TESTS})
   add_executable(${t} ${t}.cpp)

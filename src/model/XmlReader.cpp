@@ -524,6 +524,20 @@ void readAtmosphere(Elem& e, ModelDesc& m) {
     m.atmosphere.temperatureOffset = e.quantity("temperature_offset", kTemperature, 0.0);
     m.atmosphere.wind = e.vec3("wind", kVelocity, Vec3{});
     m.atmosphere.groundLevel = e.quantity("ground_level", kLength, 0.0);
+    if (auto t = e.child("turbulence")) {
+        t->choice("model", {"dryden"}, std::nullopt);
+        m.atmosphere.turbulence = true;
+        m.atmosphere.turbulenceSigma = t->vec3("sigma", kVelocity, std::nullopt);
+        m.atmosphere.turbulenceLength = t->vec3("length", kLength, std::nullopt);
+        const int seed = t->intAttr("seed", std::nullopt);
+        if (seed < 0) t->fail("seed must not be negative");
+        m.atmosphere.turbulenceSeed = static_cast<unsigned long long>(seed);
+        const auto& sg = m.atmosphere.turbulenceSigma;
+        const auto& L = m.atmosphere.turbulenceLength;
+        if (sg.x < 0 || sg.y < 0 || sg.z < 0) t->fail("sigma must not be negative");
+        if (L.x <= 0 || L.y <= 0 || L.z <= 0) t->fail("scale lengths must be positive");
+        t->finish();
+    }
     if (m.atmosphere.altitude < -1000 || m.atmosphere.altitude > 20000) e.fail("altitude must be within -1000 .. 20000 m (ISA)");
     e.finish();
 }

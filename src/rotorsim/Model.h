@@ -209,6 +209,11 @@ struct AtmosphereDesc {
     double altitude = 0;          ///< [m]
     double temperatureOffset = 0; ///< [K]
     Vec3 wind;                    ///< air velocity in ground (NED) [m/s]
+    /// Dryden turbulence (aero/Turbulence.h), frozen over each step, in flight-path axes.
+    bool turbulence = false;
+    Vec3 turbulenceSigma{1, 1, 1};       ///< rms u, v, w [m/s]
+    Vec3 turbulenceLength{200, 200, 50}; ///< scale lengths [m]
+    unsigned long long turbulenceSeed = 1;
 };
 
 /// How the blade pitch follows the swashplate.

@@ -38,7 +38,7 @@ std::pair<SimTK::Vec3, SimTK::Vec3> calcAeroBodyLoads(const Assembly& a, const A
     const auto& mb = a.matter.getMobilizedBody(b.body);
     const Rotation R_GS = mb.getBodyRotation(s) * b.X_BS.R();
     const auto& atm = a.getModel().atmosphere;
-    const SimTK::Vec3 wind(atm.wind.x, atm.wind.y, atm.wind.z);
+    const SimTK::Vec3 wind = a.calcWind();
     const SimTK::Vec3 vRel = ~R_GS * (mb.findStationVelocityInGround(s, b.X_BS.p()) - wind);
     const double rho = aero::calcIsa(atm.altitude, atm.temperatureOffset).density;
     const aero::BodyAeroLoads L = b.model.calc(vRel[0], vRel[1], vRel[2], rho);

@@ -89,6 +89,12 @@ public:
     std::vector<BuiltPart> parts; ///< parallel to m_model.parts
     std::vector<ContactRuntime> contacts;
     std::vector<std::shared_ptr<AeroBodyRuntime>> airframe;
+    /// Steady wind plus the current turbulence gust, in ground [m/s] (gust frozen over a step).
+    SimTK::Vec3 calcWind() const {
+        const auto& w = m_model.atmosphere.wind;
+        return SimTK::Vec3(w.x, w.y, w.z) + gust;
+    }
+    SimTK::Vec3 gust{0};
 
     SimTK::MultibodySystem system;
     SimTK::SimbodyMatterSubsystem matter;

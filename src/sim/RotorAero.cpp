@@ -158,7 +158,6 @@ void addRotorAerodynamics(Assembly& a) {
         ar->blades = rd.bladeCount;
         ar->direction = rd.direction;
         ar->air = aero::calcIsa(model.atmosphere.altitude, model.atmosphere.temperatureOffset);
-        ar->wind = toVec(model.atmosphere.wind);
         for (const auto& af : rd.aero.airfoils) ar->airfoils.push_back(makeAirfoil(af, rd));
         const int hubIdx = a.findPart(rd.hubPart);
         const auto& hubDesc = model.parts[hubIdx];
@@ -249,7 +248,8 @@ RotorLoadsNow calcRotorAero(const Assembly& a, const RotorRuntime& rt, const Sta
     // free stream at the hub, in shaft axes
     const auto& parent = matter.getMobilizedBody(ar.hubParent);
     const SimTK::Vec3 vHub = parent.findStationVelocityInGround(s, ar.X_PJ.p());
-    const SimTK::Vec3 vAirS = ~R_GS * (ar.wind - vHub); // air relative to the hub
+    const SimTK::Vec3 windG = a.calcWind();
+    const SimTK::Vec3 vAirS = ~R_GS * (windG - vHub); // air relative to the hub
     L.mu = std::sqrt(vAirS[0] * vAirS[0] + vAirS[1] * vAirS[1]) / OR;
     L.lambdaClimb = -vAirS[2] / OR;
     L.psiDownwind = L.mu > 1e-9 ? std::atan2(dir * vAirS[1], vAirS[0]) : 0.0;
@@ -332,7 +332,7 @@ RotorLoadsNow calcRotorAero(const Assembly& a, const RotorRuntime& rt, const Sta
         case InflowModel::PittPeters: lambdaI = lam0 + rbar * (lamS * sW + lamC * cW); break;
         case InflowModel::Annulus: lambdaI = s.getZ(a.inflowSubsystem)[ar.zStart + k]; break;
         }
-        const SimTK::Vec3 airG = ar.wind - kG * lambdaI * OR * zS;
+        const SimTK::Vec3 airG = windG - kG * lambdaI * OR * zS;
         const SimTK::Vec3 wG = airG - vG;
         const SimTK::Vec3 wB = ~X_GB.R() * wG;
         // body axes: x radial, z up the shaft, leading edge along dir * y

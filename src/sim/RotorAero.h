@@ -47,7 +47,6 @@ struct RotorAeroRuntime {
     double radius = 0, area = 0, ratedSpeed = 0;
     int blades = 0, direction = 1;
     aero::AtmosphereState air{};
-    SimTK::Vec3 wind{0};          ///< [m/s] in ground
     int zStart = 0, nStates = 0;  ///< this rotor's inflow states in the inflow subsystem
     int stationsPerBlade = 0;
     std::vector<double> annulusR, annulusW; ///< r/R and width of each annulus

@@ -4,6 +4,7 @@
 #include "sim/Assembly.h"
 #include "sim/Integrators.h"
 #include "sim/Recorder.h"
+#include "aero/Turbulence.h"
 #include "sim/AirframeAero.h"
 #include "sim/RotorAero.h"
 
@@ -52,6 +53,20 @@ struct Simulation::Impl {
     std::map<std::string, size_t> channelIndex;
     Recorder recorder;
     std::vector<MassChange> pending;
+    std::unique_ptr<aero::DrydenTurbulence> turbulence;
+    MobilizedBodyIndex rootBody;
+
+    // the gust for the coming step, in ground axes: u along the horizontal flight path
+    void advanceTurbulence() {
+        if (!turbulence) return;
+        const auto& atm = asmb.getModel().atmosphere;
+        SimTK::Vec3 vRel(-atm.wind.x, -atm.wind.y, -atm.wind.z);
+        if (rootBody.isValid()) vRel += asmb.matter.getMobilizedBody(rootBody).getBodyOriginVelocity(kinematics());
+        const double vh = std::sqrt(vRel[0] * vRel[0] + vRel[1] * vRel[1]);
+        const auto g = turbulence->step(dt, vRel.norm());
+        const double cx = vh > 1e-6 ? vRel[0] / vh : 1, cy = vh > 1e-6 ? vRel[1] / vh : 0;
+        asmb.gust = SimTK::Vec3(cx * g[0] - cy * g[1], cy * g[0] + cx * g[1], g[2]);
+    }
 
     const State& state() const { return stepper->getState(); }
     /// The current state realized through Velocity, as channels need it.
@@ -169,6 +184,12 @@ struct Simulation::Impl {
             addChannel(n + "_my_N_m", ch(7));
             addChannel(n + "_mz_N_m", ch(8));
         }
+        if (model.atmosphere.turbulence) {
+            const Assembly* ap = &asmb;
+            addChannel("gust_n_m_s", [ap](const State&) { return ap->gust[0]; });
+            addChannel("gust_e_m_s", [ap](const State&) { return ap->gust[1]; });
+            addChannel("gust_d_m_s", [ap](const State&) { return ap->gust[2]; });
+        }
         for (const auto& c : asmb.contacts) {
             const ContactRuntime* cp = &c;
             const Assembly* ap = &asmb;
@@ -251,6 +272,7 @@ struct Simulation::Impl {
 
     void doStep() {
         applyPendingMassChanges();
+        advanceTurbulence();
         const double t = state().getTime();
         try {
             stepper->step(dt);
@@ -276,6 +298,16 @@ Simulation::Simulation(const ModelDesc& model, const SimulationOptions& opts) : 
     im.stepper = makeStepper(kind, im.asmb.system, needs);
     im.stepper->initialize(im.asmb.makeInitialState());
     im.pending = model.massChanges;
+    if (model.atmosphere.turbulence) {
+        const auto& a = model.atmosphere;
+        aero::DrydenParams p;
+        p.sigma = {a.turbulenceSigma.x, a.turbulenceSigma.y, a.turbulenceSigma.z};
+        p.length = {a.turbulenceLength.x, a.turbulenceLength.y, a.turbulenceLength.z};
+        p.seed = a.turbulenceSeed;
+        im.turbulence = std::make_unique<aero::DrydenTurbulence>(p);
+    }
+    for (const auto& p : im.asmb.parts)
+        if (p.isFree) im.rootBody = p.mobod;
     std::sort(im.pending.begin(), im.pending.end(), [](const MassChange& a, const MassChange& b) { return a.time < b.time; });
     im.buildChannels();
     if (!opts.csvPath.empty()) {
