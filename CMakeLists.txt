@@ -55,6 +55,7 @@ add_library(rotorsim SHARED
   src/sim/RotorAero.cpp
   src/sim/RotorTest.cpp
   src/sim/AirframeAero.cpp
+  src/sim/Engines.cpp
   $<TARGET_OBJECTS:rotorsim_model>
   $<TARGET_OBJECTS:rotorsim_aero>
 )

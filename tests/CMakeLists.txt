@@ -20,10 +20,11 @@ set(ROTORSIM_TESTS
   test_ground
   test_body_aero
   test_turbulence
+  test_engine
 )
 foreach(t ${ROTORSIM_TESTS})
   add_executable(${t} ${t}.cpp)
-  target_link_libraries(${t} PRIVATE rotorsim GTest::gtest GTest::gtest_main)
+  target_link_libraries(${t} PRIVATE rotorsim GTest::gtest GTest::gtest_main Eigen3::Eigen)
   target_include_directories(${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})
   target_compile_definitions(${t} PRIVATE
     ROTORSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

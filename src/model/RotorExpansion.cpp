@@ -126,6 +126,7 @@ void expandRotor(const RotorSpec& r, ModelDesc& model) {
     rd.speed = r.speed;
     rd.direction = s;
     rd.drive = r.drive;
+    rd.engines = r.engines;
     rd.controls = r.controls;
     rd.feathering = r.feathering;
     rd.pitchLinkStiffness = r.pitchLinkStiffness;
@@ -153,7 +154,8 @@ void expandRotor(const RotorSpec& r, ModelDesc& model) {
     hub.joint.orientation = {r.shaftTiltRight, kPi - r.shaftTiltForward, 0};
     hub.joint.axis = {0, 0, double(s)};
     hub.joint.initialAngle = r.initialAzimuth;
-    hub.joint.initialRate = r.speed;
+    // a rotor whose engines start from rest starts at rest too
+    hub.joint.initialRate = r.drive.mode == DriveMode::Engines && !r.engines.startRunning ? 0.0 : r.speed;
     hub.role = HingeRole::Shaft;
     hub.mass.mass = r.hubMass;
     hub.mass.Ixx = r.hubTransverseInertia;

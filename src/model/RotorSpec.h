@@ -52,6 +52,7 @@ struct RotorSpec {
     double radius = 0, speed = 0;
     double initialAzimuth = 0;
     RotorDrive drive;
+    EngineSystemDesc engines;
     SwashplateControls controls;
     FeatheringMode feathering = FeatheringMode::PitchLink;
     double pitchLinkStiffness = 0, pitchLinkDamping = -1;

@@ -320,10 +320,54 @@ Joint readJoint(Elem& e) {
     return j;
 }
 
-void readDrive(Elem& d, RotorDrive& drive) {
-    const std::string m = d.choice("mode", {"prescribed", "torque", "governor", "free"}, std::nullopt);
+void readEngines(Elem& d, EngineSystemDesc& es) {
+    es.gearRatio = d.quantity("gear_ratio", kDimless, std::nullopt, "turbine speed / rotor speed");
+    es.lossFraction = d.quantity("loss", kDimless, 0.0);
+    es.accessoryTorque = d.quantity("accessory_torque", kTorque, 0.0);
+    es.governorKp = d.quantity("governor_kp", kDimless, 5.0);
+    es.governorKi = d.quantity("governor_ki", dim(0, 0, -1, 0), 2.0);
+    es.flightIdleWf = d.quantity("flight_idle_fuel", kDimless, 0.3);
+    const std::string mode = d.choice("engine_mode", {"ground_idle", "flight_idle", "flight"}, std::string("flight"));
+    es.mode = mode == "ground_idle" ? 0 : mode == "flight_idle" ? 1 : 2;
+    es.startRunning = d.choice("engine_start", {"stopped", "running"}, std::string("stopped")) == "running";
+    if (es.gearRatio <= 0) d.fail("gear_ratio must be positive");
+    if (es.lossFraction < 0 || es.lossFraction >= 1) d.fail("loss must be in [0, 1)");
+    for (auto& e : d.children("engine")) {
+        EngineDesc en;
+        en.name = e.attr("name");
+        en.ratedTorque = e.quantity("rated_torque", kTorque, std::nullopt, "turbine torque at 100 % Ng, N*m");
+        en.ratedTurbineSpeed = e.quantity("rated_turbine_speed", kAngularRate, std::nullopt);
+        en.turbineInertia = e.quantity("turbine_inertia", kInertia, std::nullopt);
+        en.clutchDamping = e.quantity("clutch_damping", kRotDamping, std::nullopt, "freewheel coupling, N*m*s/rad");
+        en.ngIdle = e.quantity("ng_idle", kDimless, 0.6);
+        en.wfIdle = e.quantity("wf_idle", kDimless, 0.15);
+        en.fuelLag = e.quantity("fuel_lag", kTime, 0.05);
+        en.ggTimeConstant = e.quantity("gas_generator_time_constant", kTime, 0.6);
+        en.torqueLead = e.quantity("torque_lead", kTime, 0.2);
+        en.torqueLag = e.quantity("torque_lag", kTime, 0.4);
+        en.turbineLoss = e.quantity("turbine_loss", kDimless, 0.03);
+        if (en.turbineLoss < 0) e.fail("turbine_loss must not be negative");
+        if (en.ratedTorque <= 0 || en.ratedTurbineSpeed <= 0 || en.turbineInertia <= 0 || en.clutchDamping <= 0)
+            e.fail("rated torque, turbine speed, turbine inertia and clutch damping must be positive");
+        if (!(en.ngIdle > 0 && en.ngIdle < 1 && en.wfIdle > 0 && en.wfIdle < 1)) e.fail("ng_idle and wf_idle must be in (0, 1)");
+        if (en.fuelLag <= 0 || en.ggTimeConstant <= 0 || en.torqueLag <= 0 || en.torqueLead < 0)
+            e.fail("time constants must be positive");
+        e.finish();
+        es.engines.push_back(en);
+    }
+    if (es.engines.empty()) d.fail("drive mode 'engines' needs at least one <engine>");
+}
+
+void readDrive(Elem& d, RotorDrive& drive, EngineSystemDesc* engines = nullptr) {
+    const std::string m = d.choice("mode", {"prescribed", "torque", "governor", "free", "engines"}, std::nullopt);
     drive.mode = m == "prescribed" ? DriveMode::PrescribedSpeed : m == "torque" ? DriveMode::ConstantTorque
-               : m == "governor" ? DriveMode::Governor : DriveMode::Free;
+               : m == "governor" ? DriveMode::Governor : m == "free" ? DriveMode::Free : DriveMode::Engines;
+    if (drive.mode == DriveMode::Engines) {
+        if (!engines) d.fail("engines are declared in a compact <rotor>'s <drive>");
+        readEngines(d, *engines);
+        d.finish();
+        return;
+    }
     drive.torque = d.quantity("torque", kTorque, 0.0);
     drive.gain = d.quantity("gain", kRotDamping,
                             drive.mode == DriveMode::Governor ? std::nullopt : std::optional<double>(0.0),
@@ -793,7 +837,7 @@ void readRotor(Elem& e, ModelDesc& model) {
     r.initialAzimuth = e.quantity("initial_azimuth", kAngle, 0.0);
     if (r.radius <= 0) e.fail("radius must be positive");
     if (r.speed < 0) e.fail("speed must not be negative");
-    if (auto d = e.child("drive")) readDrive(*d, r.drive);
+    if (auto d = e.child("drive")) readDrive(*d, r.drive, &r.engines);
     if (auto c = e.child("controls")) readControls(*c, r.controls);
     if (auto sw = e.child("swashplate")) readSwashplate(*sw, r.feathering, r.pitchLinkStiffness, r.pitchLinkDamping);
     if (auto ae = e.child("aerodynamics")) readAero(*ae, r.aero);

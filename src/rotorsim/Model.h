@@ -137,7 +137,38 @@ enum class DriveMode {
     PrescribedSpeed, ///< hub speed held exactly (test stand / ideal governor)
     ConstantTorque,  ///< constant drive torque
     Governor,        ///< torque = base + gain * (speed_ref - speed), clamped
-    Free             ///< no drive torque: the rotor coasts
+    Free,            ///< no drive torque: the rotor coasts
+    Engines          ///< turboshaft engines through free turbines, freewheels and gearing (EngineDesc)
+};
+
+/// One turboshaft [seed 001 4.2.7]: fuel-flow lag, gas generator, lead-lag
+/// torque response, free power turbine with its own inertia, overrunning clutch.
+/// Normalised quantities: Wf (fuel flow) and Ng (gas generator speed) are 1 at 100 %.
+struct EngineDesc {
+    std::string name;
+    double ratedTorque = 0;       ///< turbine torque at Ng = 1 and rated turbine speed [N m]
+    double ratedTurbineSpeed = 0; ///< [rad/s]
+    double turbineInertia = 0;    ///< power turbine and its shafting [kg m^2]
+    double clutchDamping = 0;     ///< freewheel coupling [N m s/rad]: torque max(0, c (w_t - G w_r))
+    double ngIdle = 0.6;          ///< Ng at idle fuel flow
+    double wfIdle = 0.15;         ///< fuel flow that holds Ng at ngIdle
+    double fuelLag = 0.05;        ///< fuel metering time constant [s]
+    double ggTimeConstant = 0.6;  ///< gas generator time constant at Ng = 1 [s]; scales as 1/Ng
+    double torqueLead = 0.2, torqueLag = 0.4; ///< lead-lag of the torque response at Ng = 1 [s]; scale as 1/Ng
+    double turbineLoss = 0.03;    ///< windage and bearing loss at rated turbine speed, fraction of rated torque (~ w^2)
+};
+
+/// Drive train and governor of one rotor.
+struct EngineSystemDesc {
+    std::vector<EngineDesc> engines;
+    double gearRatio = 1;         ///< turbine speed / rotor speed
+    double lossFraction = 0;      ///< transmission loss, fraction of the transmitted torque
+    double accessoryTorque = 0;   ///< at the rotor shaft [N m]
+    // PI rotor-speed governor on the normalised error e = (W_ref - W) / W_ref, commanding fuel flow
+    double governorKp = 5, governorKi = 2; ///< [-], [1/s]
+    int mode = 2;                 ///< 0 ground idle, 1 flight idle, 2 flight (governed)
+    double flightIdleWf = 0.3;    ///< fuel flow in flight idle
+    bool startRunning = false;    ///< true: start at a mid-power point with the turbines at rotor speed; false: from rest
 };
 
 struct RotorDrive {
@@ -230,6 +261,7 @@ struct RotorDesc {
     double speed = 0;       ///< rated rotor speed [rad/s]
     int direction = 1;      ///< +1 counter-clockwise seen from above, -1 clockwise
     RotorDrive drive;
+    EngineSystemDesc engines;     ///< used when drive.mode is Engines
     SwashplateControls controls;
     FeatheringMode feathering = FeatheringMode::PitchLink;
     /// Pitch-link stiffness [N m/rad] and damping [N m s/rad]; <= 0 / < 0 means

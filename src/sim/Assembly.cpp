@@ -1,4 +1,5 @@
 #include "sim/Assembly.h"
+#include "sim/Engines.h"
 #include "sim/RotorAero.h"
 
 #include "rotorsim/Error.h"
@@ -212,6 +213,7 @@ Assembly::Assembly(const ModelDesc& model, bool merge) : m_model(model), matter(
     addRotorAerodynamics(*this);
     addGroundContacts(*this);
     addAirframeAerodynamics(*this);
+    addEngines(*this);
     system.realizeTopology();
 }
 
@@ -289,6 +291,8 @@ State Assembly::makeInitialState() const {
     }
     system.realize(s, Stage::Position);
     if (m_numConstraints > 0) system.project(s, 1e-10);
+    system.realize(s, Stage::Velocity);
+    initEngineStates(*this, s);
     system.realize(s, Stage::Velocity);
     return s;
 }

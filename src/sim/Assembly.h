@@ -12,6 +12,7 @@
 namespace rotorsim {
 
 struct RotorAeroRuntime;
+struct EngineSystemRuntime;
 struct AeroBodyRuntime;
 namespace aero { struct BodyAeroLoads; }
 
@@ -54,8 +55,10 @@ struct RotorRuntime {
     SwashplateControls controls;
     std::vector<double> linkStiffness, linkDamping;     ///< per blade, pitch-link mode
     std::shared_ptr<RotorAeroRuntime> aero;              ///< blade-element aerodynamics, null if none
+    std::shared_ptr<EngineSystemRuntime> engines;        ///< engines and drive train, null if none
     double driveTorque = 0; ///< base torque [N m]
     double speedRef = 0;    ///< governor reference [rad/s]
+    double engineMode = 2;  ///< 0 ground idle, 1 flight idle, 2 flight (engines drive mode)
     mutable double lastDriveTorque = 0;
 };
 
@@ -101,6 +104,7 @@ public:
     SimTK::GeneralForceSubsystem forces;
     std::vector<std::string> qNames, uNames, zNames; ///< state variable names, by q, u and z index
     SimTK::SubsystemIndex inflowSubsystem;            ///< owner of the inflow states, invalid if none
+    SimTK::SubsystemIndex engineSubsystem;            ///< owner of the engine states, invalid if none
     /// Part frame in the frame of an ancestor part at zero hinge angles; false if not a descendant.
     bool calcX_AncestorPart(int ancestor, int part, SimTK::Transform& X) const;
 
@@ -117,6 +121,7 @@ void addDriveForces(Assembly& a);
 void addPitchLinkForces(Assembly& a);
 void addGroundContacts(Assembly& a);
 void addAirframeAerodynamics(Assembly& a);
+void addEngines(Assembly& a);
 /// Force and moment of one airframe surface at a state, in ground (force at its point).
 std::pair<SimTK::Vec3, SimTK::Vec3> calcAeroBodyLoads(const Assembly& a, const AeroBodyRuntime& b, const SimTK::State& s,
                                                       aero::BodyAeroLoads* out = nullptr);

@@ -6,6 +6,7 @@
 #include "sim/Recorder.h"
 #include "aero/Turbulence.h"
 #include "sim/AirframeAero.h"
+#include "sim/Engines.h"
 #include "sim/RotorAero.h"
 
 #include <algorithm>
@@ -133,7 +134,24 @@ struct Simulation::Impl {
             addChannel(n + "_revs", [&matter, hub](const State& s) { return std::floor(hub.getQ(matter, s) / (2 * kPi)); });
             addChannel(n + "_omega_rad_s", [&matter, hub](const State& s) { return hub.getU(matter, s); });
             addChannel(n + "_rpm", [&matter, hub](const State& s) { return hub.getU(matter, s) * 60 / (2 * kPi); });
-            addChannel(n + "_drive_torque_N_m", [rp](const State&) { return rp->lastDriveTorque; });
+            if (r.engines) {
+                const Assembly* ap = &asmb;
+                addChannel(n + "_drive_torque_N_m", [ap, rp](const State& s) { return calcEngineHubTorque(*ap, *rp, s); });
+                for (size_t k = 0; k < r.engines->desc.engines.size(); ++k) {
+                    const std::string en = n + "_" + r.engines->desc.engines[k].name;
+                    const int ki = static_cast<int>(k);
+                    auto ch = [ap, rp, ki](double EngineOutputs::*f) {
+                        return [ap, rp, ki, f](const State& s) { return calcEngine(*ap, *rp, ki, s).*f; };
+                    };
+                    addChannel(en + "_wf_1", ch(&EngineOutputs::wf));
+                    addChannel(en + "_ng_1", ch(&EngineOutputs::ng));
+                    addChannel(en + "_turbine_rad_s", ch(&EngineOutputs::turbineSpeed));
+                    addChannel(en + "_turbine_torque_N_m", ch(&EngineOutputs::turbineTorque));
+                    addChannel(en + "_clutch_torque_N_m", ch(&EngineOutputs::clutchTorque));
+                }
+            } else {
+                addChannel(n + "_drive_torque_N_m", [rp](const State&) { return rp->lastDriveTorque; });
+            }
             if (!r.aero) continue;
             const Assembly* ap = &asmb;
             auto load = [ap, rp](double RotorLoadsNow::*field) {
@@ -372,6 +390,7 @@ double* findControl(std::vector<RotorRuntime>& rotors, const std::string& name) 
         if (what == "theta1c") return &r.controls.theta1c;
         if (what == "drive_torque") return &r.driveTorque;
         if (what == "speed_ref") return &r.speedRef;
+        if (what == "engine_mode" && r.engines) return &r.engineMode;
     }
     return nullptr;
 }
@@ -398,18 +417,16 @@ double Simulation::getControl(const std::string& name) const {
 
 std::vector<std::string> Simulation::getControlNames() const {
     std::vector<std::string> out;
-    for (const auto& r : m_impl->asmb.rotors)
+    for (const auto& r : m_impl->asmb.rotors) {
         for (const char* w : {"theta0", "theta1s", "theta1c", "drive_torque", "speed_ref"}) out.push_back(r.desc.name + "." + w);
+        if (r.engines) out.push_back(r.desc.name + ".engine_mode");
+    }
     return out;
 }
 
 void Simulation::setMassProperties(const std::string& part, const MassProperties& mass) {
     const int i = m_impl->asmb.findPart(part);
     if (i < 0) throw UsageError("unknown part '" + part + "'");
-    ModelDesc probe;
-    PartDesc pd = m_impl->asmb.getModel().parts[i];
-    pd.mass = mass;
-    (void)probe;
     if (mass.mass <= 0) {
         bool terminal = true;
         for (const auto& p : m_impl->asmb.getModel().parts) terminal = terminal && p.parent != part;
