@@ -40,18 +40,29 @@
       <table coefficient="roll" variable="yaw_angle" file="uh60_aero_fuselage_psiwf.csv" x_unit="deg" y_unit="ft^3" y_column="3"/>
       <table coefficient="yaw" variable="yaw_angle" file="uh60_aero_fuselage_psiwf.csv" x_unit="deg" y_unit="ft^3" y_column="4"/>
       <table coefficient="drag" variable="yaw_angle" file="uh60_aero_fuselage_psiwf.csv" x_unit="deg" y_unit="ft^2" y_column="5"/>
+      <!-- main-rotor wash at the fuselage: EKZWF / EKXWF vs wake skew (CR-166309), column at A1F = 0
+           (the tables' dependence on longitudinal flapping is not modelled yet) -->
+      <rotor_wash rotor="main">
+        <downwash_table file="uh60_fuselage_chipmr_ekzwf.csv" x_unit="deg" y_column="3"/>
+        <inplane_table file="uh60_fuselage_chipmr_ekxwf.csv" x_unit="deg" y_column="3"/>
+      </rotor_wash>
     </aero_body>
     <!-- Horizontal tail (stabilator) at SL 17.79 / WL 6.20, 4.18 m^2; vertical tail at SL 17.65 /
          WL 6.93, 3.00 m^2 (CR-166309, DATASHEET 9 and 14). The tables' "C_X" and "C_Z" are drag and
          lift (reference README item 3); the tail areas as reference areas are our assumption (the
          transcription states none). The fin's C_Y is positive for positive sideslip, i.e. towards
-         port (a restoring fin force): entered with scale -1 for body y to starboard. No rotor-wash
-         or fuselage interference yet (a later issue). -->
+         port (a restoring fin force): entered with scale -1 for body y to starboard. No fuselage interference on the tail surfaces yet (dynamic-pressure ratio and fuselage downwash
+         tables are in the reference data). -->
     <aero_body name="tailplane">
       <location value="-8.70 0 0.18" unit="m"/>
       <reference_area value="4.18" unit="m^2"/>
       <table coefficient="drag" variable="alpha" file="uh60_aero_stab_h.csv" x_unit="deg" y_column="2"/>
       <table coefficient="lift" variable="alpha" file="uh60_aero_stab_h.csv" x_unit="deg" y_column="3"/>
+      <!-- main-rotor wash at the tailplane: EKZH1 / EKXH1 vs wake skew (CR-166309), A1F = 0 column -->
+      <rotor_wash rotor="main">
+        <downwash_table file="uh60_stab_h_mr_downwash.csv" x_unit="deg" y_column="3"/>
+        <inplane_table file="uh60_stab_h_mr_inplane.csv" x_unit="deg" y_column="3"/>
+      </rotor_wash>
     </aero_body>
     <aero_body name="fin">
       <location value="-8.56 0 -0.55" unit="m"/>

@@ -116,3 +116,52 @@ TEST(AirframeAdapter, ForcesFromTablesAtAttitudesIncludingReversedFlow) {
 }
 
 } // namespace
+
+namespace {
+
+// Main-rotor wake interference: the tailplane inside the skewed wake sees the
+// added downwash k lambda0 Omega R, so its incidence is atan2(-k lambda0 Omega R, V).
+std::string washModel(const std::string& washXml, double V) {
+    std::ostringstream x;
+    x << R"(<rotorsim name="wash" version="1"><simulation><gravity value="0"/><dt value="0.0005"/></simulation>
+      <atmosphere><wind value=")" << -V << R"( 0 0"/></atmosphere>
+      <part name="f" parent="ground"><joint type="ground"/>
+        <aero_body name="tail"><location value="-3 0 0"/><reference_area value="2"/>
+          <table coefficient="lift" variable="alpha" file=")" << rt::sourcePath("models/uh60_aero_stab_h.csv")
+      << R"(" x_unit="deg" y_column="3"/>)" << washXml << R"(</aero_body></part>
+      <rotor name="main" parent="f" blades="4" direction="ccw"><location value="0 0 -1.5"/><radius value="5"/><speed value="40"/>
+        <drive mode="prescribed"/><controls><theta0 value="8" unit="deg"/></controls><swashplate mode="constraint"/>
+        <hub><mass value="20"/><polar_inertia value="2"/></hub><hinge type="feather"><offset value="0"/></hinge>
+        <blade><mass value="30"/><first_moment value="75"/><inertia value="250"/><torsion_inertia value="0.5"/></blade>
+        <aerodynamics><airfoil name="lin" form="equation"><lift_slope value="5.73"/><cd0 value="0.01"/></airfoil>
+          <chord value="0.3"/><stations count="20"/><inflow model="uniform"/></aerodynamics></rotor></rotorsim>)";
+    return x.str();
+}
+
+TEST(RotorWash, TailplaneIncidenceFromWakeDownwash) {
+    const double V = 20;
+    for (const std::string wash : {std::string("<rotor_wash rotor=\"main\"/>"),
+                                   std::string("<rotor_wash rotor=\"main\"><downwash_table file=\"") +
+                                       rt::sourcePath("models/uh60_stab_h_mr_downwash.csv") +
+                                       "\" x_unit=\"deg\" y_column=\"3\"/></rotor_wash>"}) {
+        auto m = rotorsim::loadModelFromString(washModel(wash, V), "wash.xml");
+        rotorsim::Simulation sim(m);
+        sim.advanceTo(2.0);
+        const double k = sim.getChannel("aero_tail_wash_factor_1");
+        const double vi = sim.getChannel("main_lambda0_1") * 40 * 5;
+        const double expected = std::atan2(-k * vi, V) * 180 / rt::kPi;
+        std::printf("[ measured ] rotor wash (%s): factor %.4f, induced %.3f m/s, tail incidence %.4f deg vs %.4f deg\n",
+                    wash.find("table") != std::string::npos ? "GenHel table" : "geometric", k, vi,
+                    sim.getChannel("aero_tail_alpha_deg"), expected);
+        EXPECT_GT(k, 0.1);
+        EXPECT_NEAR(sim.getChannel("aero_tail_alpha_deg"), expected, 1e-6);
+        EXPECT_LT(sim.getChannel("aero_tail_alpha_deg"), -1.0); // the downwash lowers the incidence
+    }
+    // no wash: zero incidence in the level free stream
+    auto m = rotorsim::loadModelFromString(washModel("", V), "nowash.xml");
+    rotorsim::Simulation sim(m);
+    sim.advanceTo(0.5);
+    EXPECT_NEAR(sim.getChannel("aero_tail_alpha_deg"), 0, 1e-9);
+}
+
+} // namespace

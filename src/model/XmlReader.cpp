@@ -642,6 +642,15 @@ AeroBodyDesc readAeroBody(Elem& e) {
         t.finish();
         b.tables.push_back(tb);
     }
+    if (auto w = e.child("rotor_wash")) {
+        b.wash.rotor = w->attr("rotor");
+        if (auto t = w->child("downwash_table")) { b.wash.downwashVsSkew = readTable(*t, kAngle, kDimless); t->finish(); }
+        if (auto t = w->child("inplane_table")) { b.wash.inplaneVsSkew = readTable(*t, kAngle, kDimless); t->finish(); }
+        b.wash.inside = w->quantity("inside", kDimless, 1.0);
+        b.wash.front = w->quantity("front", kDimless, 0.0);
+        b.wash.behind = w->quantity("behind", kDimless, 0.0);
+        w->finish();
+    }
     if (b.tables.empty()) e.fail("missing <table>: an aero_body needs at least one coefficient table");
     e.finish();
     return b;

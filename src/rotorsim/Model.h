@@ -112,6 +112,15 @@ struct AeroBodyDesc {
         std::vector<double> x, y; ///< x [rad]; y coefficient (or m^2 / m^3 for "/q" tables)
     };
     std::vector<Table> tables;
+    /// Main-rotor wake interference [seed 001 4.2.3]: added velocity at the surface along the
+    /// rotor shaft (downwards) = factor x mean induced velocity, and in the wake-skew plane
+    /// (aft) = in-plane factor x mean induced velocity. Factors: tables vs wake skew chi
+    /// (GenHel style), or geometric: inside / in front of / behind the skewed wake cylinder.
+    struct RotorWash {
+        std::string rotor;              ///< "" = none
+        Table1 downwashVsSkew, inplaneVsSkew; ///< x: chi [rad]; used when not empty
+        double inside = 1, front = 0, behind = 0; ///< geometric downwash factors
+    } wash;
     int sourceLine = 0;
 };
 

@@ -5,6 +5,9 @@
 #include "aero/BodyAero.h"
 #include "rotorsim/Error.h"
 #include "sim/AirframeAero.h"
+#include "sim/RotorAero.h"
+
+#include <cmath>
 
 namespace rotorsim {
 
@@ -33,12 +36,39 @@ private:
 
 } // namespace
 
+SimTK::Vec3 calcRotorWash(const Assembly& a, const AeroBodyRuntime& b, const State& s, double* factorOut) {
+    const RotorRuntime& r = a.rotors[b.washRotor];
+    const RotorWakeState w = calcRotorWake(a, r, s);
+    const auto& mb = a.matter.getMobilizedBody(b.body);
+    const SimTK::Vec3 pS = ~w.X_GS * (mb.getBodyTransform(s) * b.X_BS.p()); // surface point in shaft axes
+    double kz = 0, kx = 0;
+    if (!b.wash.downwashVsSkew.empty() || !b.wash.inplaneVsSkew.empty()) {
+        kz = b.wash.downwashVsSkew.eval(w.skew);
+        kx = b.wash.inplaneVsSkew.eval(w.skew);
+    } else {
+        // skewed wake cylinder: follow the point up the wake direction to the rotor plane
+        const double R = r.aero->radius, below = -pS[2]; // height below the rotor plane
+        const double c = std::cos(w.psiDownwind), sn = std::sin(w.psiDownwind);
+        const double xd = c * pS[0] + sn * r.aero->direction * pS[1];  // along the downwind direction
+        const double yd = -sn * pS[0] + c * r.aero->direction * pS[1];
+        const double x0 = below > 0 ? xd - below * std::tan(w.skew) : xd;
+        if (below > 0 && x0 * x0 + yd * yd <= R * R) kz = b.wash.inside;
+        else kz = x0 < 0 ? b.wash.front : b.wash.behind;
+    }
+    if (factorOut) *factorOut = kz;
+    const double v = w.lambda0 * w.omegaR;
+    const SimTK::Vec3 downS(0, 0, -kz * v);
+    const SimTK::Vec3 aftS(kx * v * std::cos(w.psiDownwind), kx * v * std::sin(w.psiDownwind) * r.aero->direction, 0);
+    return w.X_GS.R() * (downS + aftS);
+}
+
 std::pair<SimTK::Vec3, SimTK::Vec3> calcAeroBodyLoads(const Assembly& a, const AeroBodyRuntime& b, const State& s,
                                                       aero::BodyAeroLoads* out) {
     const auto& mb = a.matter.getMobilizedBody(b.body);
     const Rotation R_GS = mb.getBodyRotation(s) * b.X_BS.R();
     const auto& atm = a.getModel().atmosphere;
-    const SimTK::Vec3 wind = a.calcWind();
+    SimTK::Vec3 wind = a.calcWind();
+    if (b.washRotor >= 0) wind += calcRotorWash(a, b, s);
     const SimTK::Vec3 vRel = ~R_GS * (mb.findStationVelocityInGround(s, b.X_BS.p()) - wind);
     const double rho = aero::calcIsa(atm.altitude, atm.temperatureOffset).density;
     const aero::BodyAeroLoads L = b.model.calc(vRel[0], vRel[1], vRel[2], rho);
@@ -64,7 +94,14 @@ void addAirframeAerodynamics(Assembly& a) {
             }
             auto rt = std::make_shared<AeroBodyRuntime>(AeroBodyRuntime{
                 d.name, aero::BodyAero(tables, d.area, d.length), a.parts[i].mobod,
-                Transform(xyz(d.orientation), SimTK::Vec3(d.location.x, d.location.y, d.location.z))});
+                Transform(xyz(d.orientation), SimTK::Vec3(d.location.x, d.location.y, d.location.z)), d.wash, -1});
+            if (!d.wash.rotor.empty()) {
+                for (size_t k = 0; k < a.rotors.size(); ++k)
+                    if (a.rotors[k].desc.name == d.wash.rotor) rt->washRotor = static_cast<int>(k);
+                if (rt->washRotor < 0 || !a.rotors[rt->washRotor].aero)
+                    throw ModelError(model.parts[i].sourceFile, d.sourceLine, "rotor_wash",
+                                     "rotor_wash names '" + d.wash.rotor + "', which is not a rotor with <aerodynamics>");
+            }
             a.airframe.push_back(rt);
         }
     if (!a.airframe.empty()) Force::Custom(a.forces, new AirframeForce(&a));

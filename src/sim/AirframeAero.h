@@ -10,6 +10,8 @@ struct AeroBodyRuntime {
     aero::BodyAero model;
     SimTK::MobilizedBodyIndex body;
     SimTK::Transform X_BS; ///< surface frame in the body frame
+    AeroBodyDesc::RotorWash wash;
+    int washRotor = -1;    ///< index into Assembly::rotors, -1 if none
 };
 
 inline const std::string& b_name(const AeroBodyRuntime& b) { return b.name; }

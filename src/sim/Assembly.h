@@ -125,6 +125,8 @@ void addEngines(Assembly& a);
 /// Force and moment of one airframe surface at a state, in ground (force at its point).
 std::pair<SimTK::Vec3, SimTK::Vec3> calcAeroBodyLoads(const Assembly& a, const AeroBodyRuntime& b, const SimTK::State& s,
                                                       aero::BodyAeroLoads* out = nullptr);
+/// Rotor-wash velocity added at an airframe surface, in ground [m/s]; the downwash factor used.
+SimTK::Vec3 calcRotorWash(const Assembly& a, const AeroBodyRuntime& b, const SimTK::State& s, double* factorOut = nullptr);
 
 SimTK::Vec3 calcContactForce(const Assembly& a, const ContactRuntime& c, const SimTK::State& s);
 

@@ -144,6 +144,36 @@ Transform calcShaftFrame(const Assembly& a, const RotorAeroRuntime& ar, const St
     return parent.getBodyTransform(s) * ar.X_PJ;
 }
 
+RotorWakeState calcRotorWake(const Assembly& a, const RotorRuntime& rt, const State& s) {
+    const RotorAeroRuntime& ar = *rt.aero;
+    RotorWakeState w;
+    w.X_GS = calcShaftFrame(a, ar, s);
+    const double omegaNow = rt.hub.getU(a.matter, s);
+    const double omega = std::fabs(omegaNow) > 1e-6 ? std::fabs(omegaNow) : std::max(ar.ratedSpeed, 1e-6);
+    w.omegaR = omega * ar.radius;
+    const SimTK::Vec3 vHub = a.matter.getMobilizedBody(ar.hubParent).findStationVelocityInGround(s, ar.X_PJ.p());
+    const SimTK::Vec3 vAirS = ~w.X_GS.R() * (a.calcWind() - vHub);
+    w.mu = std::sqrt(vAirS[0] * vAirS[0] + vAirS[1] * vAirS[1]) / w.omegaR;
+    w.lambdaClimb = -vAirS[2] / w.omegaR;
+    w.psiDownwind = w.mu > 1e-9 ? std::atan2(ar.direction * vAirS[1], vAirS[0]) : 0.0;
+    if (ar.nStates > 0) {
+        const Vector& z = s.getZ(a.inflowSubsystem);
+        if (ar.desc.inflow == InflowModel::Annulus) {
+            double sw = 0, sl = 0;
+            for (int k = 0; k < ar.nStates; ++k) {
+                sw += ar.annulusR[k] * ar.annulusW[k];
+                sl += z[ar.zStart + k] * ar.annulusR[k] * ar.annulusW[k];
+            }
+            w.lambda0 = sw > 0 ? sl / sw : 0;
+        } else {
+            w.lambda0 = z[ar.zStart];
+        }
+    }
+    // wake skew from the shaft: chi = atan(mu / (lambda_c + lambda_0))
+    w.skew = std::atan2(w.mu, std::max(w.lambdaClimb + w.lambda0, 1e-9));
+    return w;
+}
+
 void addRotorAerodynamics(Assembly& a) {
     const auto& model = a.getModel();
     int zCount = 0;

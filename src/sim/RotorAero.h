@@ -62,6 +62,15 @@ void addRotorAerodynamics(Assembly& a);
 RotorLoadsNow calcRotorAero(const Assembly& a, const RotorRuntime& r, const SimTK::State& s,
                             SimTK::Vector_<SimTK::SpatialVec>* bodyForces);
 
+/// The rotor's wake as the airframe sees it, from the inflow state and the hub's
+/// motion only (no blade pass): cheap enough for every surface at every evaluation.
+struct RotorWakeState {
+    SimTK::Transform X_GS;
+    double lambda0 = 0, mu = 0, lambdaClimb = 0, omegaR = 0, skew = 0; ///< skew chi [rad], 0 in hover
+    double psiDownwind = 0;
+};
+RotorWakeState calcRotorWake(const Assembly& a, const RotorRuntime& r, const SimTK::State& s);
+
 /// Shaft frame S in ground.
 SimTK::Transform calcShaftFrame(const Assembly& a, const RotorAeroRuntime& ar, const SimTK::State& s);
 

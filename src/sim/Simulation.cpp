@@ -201,6 +201,12 @@ struct Simulation::Impl {
             addChannel(n + "_mx_N_m", ch(6));
             addChannel(n + "_my_N_m", ch(7));
             addChannel(n + "_mz_N_m", ch(8));
+            if (b->washRotor >= 0)
+                addChannel(n + "_wash_factor_1", [ap, bp](const State& s) {
+                    double k = 0;
+                    calcRotorWash(*ap, *bp, s, &k);
+                    return k;
+                });
         }
         if (model.atmosphere.turbulence) {
             const Assembly* ap = &asmb;
