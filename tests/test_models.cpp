@@ -84,6 +84,7 @@ TEST(MassChange, ScheduledFromModelFileChangesDynamics) {
     auto m = rotorsim::loadModel(rt::sourcePath("models/uh60a_articulated.xml"));
     m.settings.gravity = 0;
     for (auto& r : m.rotors) { r.drive.mode = rotorsim::DriveMode::PrescribedSpeed; r.controls = {}; r.aero.enabled = false; }
+    for (auto& p : m.parts) p.aeroBodies.clear(); // vacuum: the structure alone
     rotorsim::MassChange c;
     c.time = 0.2;
     c.part = "main_b1_pitch";
