@@ -41,6 +41,7 @@ add_library(rotorsim_model OBJECT
   src/model/RotorExpansion.cpp
   src/model/ModelCheck.cpp
   src/model/Table.cpp
+  src/systems/FlightControls.cpp
 )
 target_include_directories(rotorsim_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(rotorsim_model PRIVATE tinyxml2::tinyxml2)

@@ -21,6 +21,7 @@ set(ROTORSIM_TESTS
   test_body_aero
   test_turbulence
   test_engine
+  test_flight_controls
 )
 foreach(t ${ROTORSIM_TESTS})
   add_executable(${t} ${t}.cpp)
