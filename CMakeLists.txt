@@ -57,6 +57,7 @@ add_library(rotorsim SHARED
   src/sim/RotorTest.cpp
   src/sim/AirframeAero.cpp
   src/sim/Engines.cpp
+  src/sim/FlightControlsAdapter.cpp
   $<TARGET_OBJECTS:rotorsim_model>
   $<TARGET_OBJECTS:rotorsim_aero>
 )

@@ -114,3 +114,59 @@ TEST(FlightControls, SasRollRatePoleMatchesDesign) {
 }
 
 } // namespace
+
+#include "rotorsim/Error.h"
+#include "rotorsim/Model.h"
+#include "rotorsim/Simulation.h"
+
+namespace {
+
+const char* kFcsModel = R"(<rotorsim name="fcs" version="1"><simulation><gravity value="0"/><dt value="0.0005"/></simulation>
+  <part name="f" parent="ground"><joint type="free"/><mass value="5000"/><inertia value="5000 20000 18000"/>
+    <initial><angular_velocity value="12 0 0" unit="deg/s"/></initial></part>
+  <rotor name="main" parent="f" blades="4" direction="ccw"><location value="0 0 -1.5"/><radius value="8"/><speed value="27"/>
+    <drive mode="prescribed"/><swashplate mode="constraint"/>
+    <hub><mass value="100"/><polar_inertia value="20"/></hub><hinge type="feather"><offset value="0.4"/></hinge>
+    <blade><mass value="100"/><first_moment value="350"/><inertia value="1800"/><torsion_inertia value="2"/></blade></rotor>
+  <flight_controls rotor="main" preset="uh60a">
+    <sas><kp value="0.1" unit="s"/></sas>
+    <actuators><time_constant value="0.05"/></actuators>
+  </flight_controls></rotorsim>)";
+
+TEST(FlightControlsInSimulation, CollectiveThroughActuatorToBlades) {
+    auto m = rotorsim::loadModelFromString(kFcsModel, "fcs.xml");
+    rotorsim::Simulation sim(m);
+    const double th0 = (9.9 + 0.5 * 16.0);
+    EXPECT_NEAR(sim.getChannel("fcs_theta0_deg"), th0, 1e-9);
+    EXPECT_THROW(sim.setControl("main.theta0", 0.2), rotorsim::UsageError); // the FCS owns the swashplate
+    sim.advanceTo(0.2);
+    sim.setControl("fcs.collective", 0.8);
+    const double t0 = sim.getTime(), th1 = 9.9 + 0.8 * 16.0;
+    sim.advanceTo(t0 + 0.05); // one actuator time constant
+    const double frac = (sim.getChannel("fcs_theta0_deg") - th0) / (th1 - th0);
+    std::printf("[ measured ] collective actuator after one time constant: %.4f of the step (1 - 1/e = %.4f)\n", frac,
+                1 - std::exp(-1.0));
+    EXPECT_NEAR(frac, 1 - std::exp(-1.0), 0.01);
+    sim.advanceTo(t0 + 1.0);
+    // blade pitch at any azimuth: theta0 + cyclic; average over the blades = theta0
+    double mean = 0;
+    for (int k = 1; k <= 4; ++k) mean += sim.getChannel("main_b" + std::to_string(k) + "_pitch_deg") / 4;
+    EXPECT_NEAR(mean, th1, 1e-3);
+}
+
+// With the rotor stopped (no gyroscopic coupling) a free roll about the principal
+// axis keeps p constant, so after the actuator settles theta1c = kp p.
+TEST(FlightControlsInSimulation, SasFollowsTheBodyRollRate) {
+    auto m = rotorsim::loadModelFromString(kFcsModel, "fcs.xml");
+    m.rotors[0].speed = 0;
+    for (auto& p : m.parts)
+        if (p.name == "main_hub") p.joint.initialRate = 0;
+    rotorsim::Simulation sim(m);
+    sim.advanceTo(0.5); // 10 actuator time constants
+    const double p = sim.getChannel("p_deg_s") * rt::kPi / 180;
+    const double got = sim.getChannel("fcs_theta1c_deg") * rt::kPi / 180;
+    std::printf("[ measured ] SAS: roll rate %.4f rad/s, theta1c %.5f rad vs kp p = %.5f rad\n", p, got, 0.1 * p);
+    EXPECT_NEAR(got, 0.1 * p, 0.02 * std::fabs(0.1 * p));
+}
+
+} // namespace

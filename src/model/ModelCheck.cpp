@@ -215,6 +215,9 @@ void checkModel(ModelDesc& model) {
         if (!p.rotor.empty() && !rotorNames.count(p.rotor))
             throw ModelError(p.sourceFile, p.sourceLine, "part", "part '" + p.name + "' names unknown rotor '" + p.rotor + "'");
     }
+    if (model.flightControls.enabled && !rotorNames.count(model.flightControls.rotor))
+        throw ModelError(file, model.flightControls.sourceLine, "flight_controls",
+                         "flight_controls names unknown rotor '" + model.flightControls.rotor + "'");
     for (const auto& c : model.massChanges) {
         const PartDesc* p = model.findPart(c.part);
         if (!p) throw ModelError(file, 0, "mass_change", "unknown part '" + c.part + "'");

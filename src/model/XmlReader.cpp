@@ -881,6 +881,67 @@ void readSimulation(Elem& e, ModelDesc& model) {
     e.finish();
 }
 
+void readFlightControls(Elem& e, ModelDesc& m) {
+    auto& f = m.flightControls;
+    f.enabled = true;
+    f.sourceLine = e.line();
+    f.rotor = e.attr("rotor");
+    const std::string preset = e.choice("preset", {"uh60a", "none"}, std::string("none"));
+    constexpr double d = 3.14159265358979323846 / 180;
+    if (preset == "uh60a") { // CR-166309 control ranges (DATASHEET 11)
+        f.lateralRange = 8 * d; f.longMin = -12.3 * d; f.longMax = 16.5 * d;
+        f.collMin = 9.9 * d; f.collMax = 25.9 * d; f.pedalMin = 0.1 * d; f.pedalMax = 29.9 * d;
+    }
+    if (auto r = e.child("ranges")) {
+        f.lateralRange = r->quantity("lateral", kAngle, preset == "none" ? std::nullopt : std::optional<double>(f.lateralRange), "+/- lateral cyclic");
+        f.longMin = r->quantity("longitudinal_forward", kAngle, preset == "none" ? std::nullopt : std::optional<double>(f.longMin));
+        f.longMax = r->quantity("longitudinal_aft", kAngle, preset == "none" ? std::nullopt : std::optional<double>(f.longMax));
+        f.collMin = r->quantity("collective_low", kAngle, preset == "none" ? std::nullopt : std::optional<double>(f.collMin));
+        f.collMax = r->quantity("collective_high", kAngle, preset == "none" ? std::nullopt : std::optional<double>(f.collMax));
+        f.pedalMin = r->quantity("pedal_right", kAngle, preset == "none" ? std::nullopt : std::optional<double>(f.pedalMin));
+        f.pedalMax = r->quantity("pedal_left", kAngle, preset == "none" ? std::nullopt : std::optional<double>(f.pedalMax));
+        r->finish();
+    } else if (preset == "none") {
+        e.fail("missing <ranges> (or preset=\"uh60a\"): the primary control ranges are required");
+    }
+    if (f.collMin >= f.collMax || f.longMin >= f.longMax || f.pedalMin >= f.pedalMax || f.lateralRange <= 0)
+        e.fail("control ranges must be increasing");
+    if (auto s = e.child("sas")) {
+        f.sas = s->boolAttr("on", true);
+        f.attitudeHold = s->boolAttr("attitude_hold", false);
+        f.headingHold = s->boolAttr("heading_hold", false);
+        const Dim perRate = dim(0, 0, 1, 0); // rad per (rad/s)
+        f.kp = s->quantity("kp", perRate, 0.0);
+        f.kq = s->quantity("kq", perRate, 0.0);
+        f.kr = s->quantity("kr", perRate, 0.0);
+        f.kphi = s->quantity("kphi", kDimless, 0.0);
+        f.ktheta = s->quantity("ktheta", kDimless, 0.0);
+        f.kpsi = s->quantity("kpsi", kDimless, 0.0);
+        f.authority = s->quantity("authority", kAngle, 1e9);
+        s->finish();
+    }
+    if (auto c = e.child("cas")) {
+        f.cas = c->boolAttr("on", true);
+        f.collectiveToTail = c->quantity("collective_to_tail", kDimless, 0.0);
+        f.collectiveToLongitudinal = c->quantity("collective_to_longitudinal", kDimless, 0.0);
+        c->finish();
+    }
+    if (auto a = e.child("actuators")) {
+        f.actuatorTimeConstant = a->quantity("time_constant", kTime, 0.05);
+        f.actuatorRateLimit = a->quantity("rate_limit", kAngularRate, 1e9);
+        if (f.actuatorTimeConstant <= 0 || f.actuatorRateLimit <= 0) a->fail("time constant and rate limit must be positive");
+        a->finish();
+    }
+    if (auto pl = e.child("pilot")) {
+        f.lateral = pl->quantity("lateral", kDimless, 0.0);
+        f.longitudinal = pl->quantity("longitudinal", kDimless, 0.0);
+        f.collective = pl->quantity("collective", kDimless, 0.5);
+        f.pedal = pl->quantity("pedal", kDimless, 0.0);
+        pl->finish();
+    }
+    e.finish();
+}
+
 void readMassChange(Elem& e, ModelDesc& model) {
     MassChange c;
     c.part = e.attr("part");
@@ -906,6 +967,7 @@ ModelDesc readDocument(tinyxml2::XMLDocument& doc, const Ctx& ctx) {
     for (auto& p : e.children("part")) readPart(p, "", model);
     for (auto& r : e.children("rotor")) readRotor(r, model);
     for (auto& m : e.children("mass_change")) readMassChange(m, model);
+    if (auto f = e.child("flight_controls")) readFlightControls(*f, model);
     e.finish();
     checkModel(model);
     return model;

@@ -300,6 +300,23 @@ struct MassChange {
     MassProperties mass;
 };
 
+/// Flight control system on one rotor (src/systems/FlightControls.h). When
+/// present it owns that rotor's swashplate: pilot positions (controls
+/// "fcs.lateral", "fcs.longitudinal", "fcs.collective", "fcs.pedal") go through
+/// the primary maps, mixing, SAS and rate-limited actuators to theta0/1s/1c.
+struct FlightControlsDesc {
+    bool enabled = false;
+    std::string rotor;
+    // primary maps as [min, max] angle ranges over the pilot range (linear)
+    double lateralRange = 0, longMin = 0, longMax = 0, collMin = 0, collMax = 0, pedalMin = 0, pedalMax = 0; ///< [rad]
+    double collectiveToTail = 0, collectiveToLongitudinal = 0;
+    double kp = 0, kq = 0, kr = 0, kphi = 0, ktheta = 0, kpsi = 0, authority = 1e9;
+    bool sas = true, attitudeHold = false, headingHold = false, cas = true;
+    double actuatorTimeConstant = 0.05, actuatorRateLimit = 1e9;
+    double lateral = 0, longitudinal = 0, collective = 0.5, pedal = 0; ///< initial pilot positions
+    int sourceLine = 0;
+};
+
 struct ModelDesc {
     std::string name;
     std::string sourceFile;
@@ -308,6 +325,7 @@ struct ModelDesc {
     SimulationSettings settings;
     RootInitial initial;
     AtmosphereDesc atmosphere;
+    FlightControlsDesc flightControls;
     std::vector<MassChange> massChanges;
 
     const PartDesc* findPart(const std::string& name) const;

@@ -214,6 +214,7 @@ Assembly::Assembly(const ModelDesc& model, bool merge) : m_model(model), matter(
     addGroundContacts(*this);
     addAirframeAerodynamics(*this);
     addEngines(*this);
+    addFlightControls(*this);
     system.realizeTopology();
 }
 
@@ -293,6 +294,7 @@ State Assembly::makeInitialState() const {
     if (m_numConstraints > 0) system.project(s, 1e-10);
     system.realize(s, Stage::Velocity);
     initEngineStates(*this, s);
+    initFlightControls(*this, s);
     system.realize(s, Stage::Velocity);
     return s;
 }

@@ -2,6 +2,7 @@
 // so only the simulation layer's sources include it.
 #pragma once
 #include "rotorsim/Model.h"
+#include "systems/FlightControls.h"
 
 #include <Simbody.h>
 
@@ -69,6 +70,15 @@ struct ContactRuntime {
     std::string part;
 };
 /// Normal and friction force of one contact at a state, in ground [N].
+/// Flight controls on the system: the component, the rotor it drives, the pilot's inputs.
+struct FcsRuntime {
+    systems::FlightControls model;
+    int rotor = -1;
+    mutable systems::FcsInputs pilot; ///< positions, switches-free references; rates filled from the state
+    SimTK::MobilizedBodyIndex root;
+    mutable double tailPitch = 0;     ///< tail-rotor collective from the actuators [rad]
+};
+
 class Assembly {
 public:
     explicit Assembly(const ModelDesc& model, bool mergeCoincidentHinges = true);
@@ -87,11 +97,13 @@ public:
 
     // Data first: the System's adapters point into it.
     ModelDesc m_model;
-    std::vector<RotorRuntime> rotors;
+    mutable std::vector<RotorRuntime> rotors; // controls are written by the flight-control subsystem while realizing
     std::vector<PinRuntime> pins;
     std::vector<BuiltPart> parts; ///< parallel to m_model.parts
     std::vector<ContactRuntime> contacts;
     std::vector<std::shared_ptr<AeroBodyRuntime>> airframe;
+    std::shared_ptr<FcsRuntime> fcs;
+    SimTK::SubsystemIndex fcsSubsystem;
     /// Steady wind plus the current turbulence gust, in ground [m/s] (gust frozen over a step).
     SimTK::Vec3 calcWind() const {
         const auto& w = m_model.atmosphere.wind;
@@ -122,6 +134,9 @@ void addPitchLinkForces(Assembly& a);
 void addGroundContacts(Assembly& a);
 void addAirframeAerodynamics(Assembly& a);
 void addEngines(Assembly& a);
+void addFlightControls(Assembly& a);
+void initFlightControls(const Assembly& a, SimTK::State& s);
+systems::FcsInputs calcFcsInputs(const Assembly& a, const SimTK::State& s);
 /// Force and moment of one airframe surface at a state, in ground (force at its point).
 std::pair<SimTK::Vec3, SimTK::Vec3> calcAeroBodyLoads(const Assembly& a, const AeroBodyRuntime& b, const SimTK::State& s,
                                                       aero::BodyAeroLoads* out = nullptr);

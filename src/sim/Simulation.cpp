@@ -208,6 +208,13 @@ struct Simulation::Impl {
                     return k;
                 });
         }
+        if (asmb.fcs) {
+            const Assembly* ap = &asmb;
+            const int zi[] = {0, 1, 2, 3};
+            const char* nm[] = {"fcs_theta0_deg", "fcs_theta1s_deg", "fcs_theta1c_deg", "fcs_tail_deg"};
+            for (int k : zi)
+                addChannel(nm[k], [ap, k](const State& s) { return s.getZ(ap->fcsSubsystem)[k] * kRad2Deg; });
+        }
         if (model.atmosphere.turbulence) {
             const Assembly* ap = &asmb;
             addChannel("gust_n_m_s", [ap](const State&) { return ap->gust[0]; });
@@ -385,6 +392,20 @@ double Simulation::getChannel(const std::string& name) const {
 std::vector<double> Simulation::getChannels() const { return m_impl->values(); }
 
 namespace {
+double* findFcsControl(Assembly& a, const std::string& name) {
+    if (!a.fcs || name.rfind("fcs.", 0) != 0) return nullptr;
+    const std::string w = name.substr(4);
+    auto& p = a.fcs->pilot;
+    if (w == "lateral") return &p.lateral;
+    if (w == "longitudinal") return &p.longitudinal;
+    if (w == "collective") return &p.collective;
+    if (w == "pedal") return &p.pedal;
+    if (w == "phi_ref") return &p.phiRef;
+    if (w == "theta_ref") return &p.thetaRef;
+    if (w == "psi_ref") return &p.psiRef;
+    return nullptr;
+}
+
 double* findControl(std::vector<RotorRuntime>& rotors, const std::string& name) {
     const auto dot = name.find('.');
     if (dot == std::string::npos) return nullptr;
@@ -403,6 +424,17 @@ double* findControl(std::vector<RotorRuntime>& rotors, const std::string& name) 
 } // namespace
 
 void Simulation::setControl(const std::string& name, double value) {
+    if (double* f = findFcsControl(m_impl->asmb, name)) {
+        if (!std::isfinite(value)) throw UsageError("control '" + name + "' must be finite");
+        *f = value;
+        return;
+    }
+    auto& fcs = m_impl->asmb.fcs;
+    if (fcs) {
+        const std::string owned = m_impl->asmb.rotors[fcs->rotor].desc.name + ".theta";
+        if (name.rfind(owned, 0) == 0)
+            throw UsageError("control '" + name + "' belongs to the flight controls: move fcs.collective, fcs.longitudinal, fcs.lateral");
+    }
     double* c = findControl(m_impl->asmb.rotors, name);
     if (!c) throw UsageError("unknown control '" + name + "'");
     if (!std::isfinite(value)) throw UsageError("control '" + name + "' must be finite");
@@ -416,6 +448,7 @@ void Simulation::setControl(const std::string& name, double value) {
 }
 
 double Simulation::getControl(const std::string& name) const {
+    if (double* f = findFcsControl(m_impl->asmb, name)) return *f;
     double* c = findControl(m_impl->asmb.rotors, name);
     if (!c) throw UsageError("unknown control '" + name + "'");
     return *c;
@@ -427,6 +460,9 @@ std::vector<std::string> Simulation::getControlNames() const {
         for (const char* w : {"theta0", "theta1s", "theta1c", "drive_torque", "speed_ref"}) out.push_back(r.desc.name + "." + w);
         if (r.engines) out.push_back(r.desc.name + ".engine_mode");
     }
+    if (m_impl->asmb.fcs)
+        for (const char* w : {"lateral", "longitudinal", "collective", "pedal", "phi_ref", "theta_ref", "psi_ref"})
+            out.push_back(std::string("fcs.") + w);
     return out;
 }
 

@@ -1,0 +1,112 @@
+// Flight controls on the Simbody system: the four actuator positions are Z
+// variables of a custom subsystem. At Stage::Time (before constraints and
+// forces read them) they become the rotor's swashplate controls; at
+// Acceleration the actuator rates follow from the pilot positions and the
+// feedback (body rates and attitudes of the root).
+#include "sim/Assembly.h"
+
+#include "rotorsim/Error.h"
+
+namespace rotorsim {
+
+using namespace SimTK;
+
+namespace {
+
+systems::FcsParams makeParams(const FlightControlsDesc& d) {
+    systems::FcsParams p;
+    p.lateral = {{-1, 1}, {-d.lateralRange, d.lateralRange}};
+    p.longitudinal = {{-1, 1}, {d.longMin, d.longMax}};
+    p.collective = {{0, 1}, {d.collMin, d.collMax}};
+    p.pedal = {{-1, 1}, {d.pedalMin, d.pedalMax}};
+    p.collectiveToTail = d.collectiveToTail;
+    p.collectiveToLongitudinal = d.collectiveToLongitudinal;
+    p.kp = d.kp; p.kq = d.kq; p.kr = d.kr; p.kphi = d.kphi; p.ktheta = d.ktheta; p.kpsi = d.kpsi;
+    p.sasAuthority = d.authority;
+    p.sasOn = d.sas; p.attitudeHoldOn = d.attitudeHold; p.headingHoldOn = d.headingHold; p.casOn = d.cas;
+    p.actuatorTimeConstant = d.actuatorTimeConstant;
+    p.actuatorRateLimit = d.actuatorRateLimit;
+    return p;
+}
+
+class FcsGuts : public Subsystem::Guts {
+public:
+    explicit FcsGuts(const Assembly* a) : Subsystem::Guts("rotorsim flight controls", "1"), m_a(a) {}
+    Subsystem::Guts* cloneImpl() const override { return new FcsGuts(*this); }
+    int realizeSubsystemTopologyImpl(State& s) const override {
+        allocateZ(s, Vector(4, 0.0));
+        return 0;
+    }
+    int realizeSubsystemTimeImpl(const State& s) const override {
+        const Vector& z = getZ(s);
+        auto& f = *m_a->fcs;
+        auto& r = m_a->rotors[f.rotor];
+        r.controls = {z[0], z[1], z[2]};
+        f.tailPitch = z[3];
+        return 0;
+    }
+    int realizeSubsystemAccelerationImpl(const State& s) const override {
+        const auto& f = *m_a->fcs;
+        const Vector& z = getZ(s);
+        const auto rates = f.model.calcActuatorRates({z[0], z[1], z[2], z[3]}, calcFcsInputs(*m_a, s));
+        Vector& zd = updZDot(s);
+        for (int i = 0; i < 4; ++i) zd[i] = rates[i];
+        return 0;
+    }
+
+private:
+    const Assembly* m_a;
+};
+
+class FcsSubsystem : public Subsystem {
+public:
+    FcsSubsystem(MultibodySystem& sys, const Assembly* a) {
+        adoptSubsystemGuts(new FcsGuts(a));
+        sys.adoptSubsystem(*this);
+    }
+};
+
+} // namespace
+
+systems::FcsInputs calcFcsInputs(const Assembly& a, const State& s) {
+    systems::FcsInputs in = a.fcs->pilot;
+    if (a.fcs->root.isValid()) {
+        const auto& mb = a.matter.getMobilizedBody(a.fcs->root);
+        const Rotation& R = mb.getBodyRotation(s);
+        const SimTK::Vec3 w = ~R * mb.getBodyAngularVelocity(s);
+        in.p = w[0]; in.q = w[1]; in.r = w[2];
+        const SimTK::Vec3 e = R.convertThreeAxesRotationToThreeAngles(BodyRotationSequence, ZAxis, YAxis, XAxis);
+        in.psi = e[0]; in.theta = e[1]; in.phi = e[2];
+    }
+    return in;
+}
+
+void addFlightControls(Assembly& a) {
+    const auto& d = a.getModel().flightControls;
+    if (!d.enabled) return;
+    auto f = std::make_shared<FcsRuntime>(FcsRuntime{systems::FlightControls(makeParams(d))});
+    for (size_t k = 0; k < a.rotors.size(); ++k)
+        if (a.rotors[k].desc.name == d.rotor) f->rotor = static_cast<int>(k);
+    f->pilot.lateral = d.lateral;
+    f->pilot.longitudinal = d.longitudinal;
+    f->pilot.collective = d.collective;
+    f->pilot.pedal = d.pedal;
+    for (const auto& p : a.parts)
+        if (p.isFree) f->root = p.mobod;
+    a.fcs = f;
+    FcsSubsystem sub(a.system, &a);
+    a.fcsSubsystem = sub.getMySubsystemIndex();
+}
+
+void initFlightControls(const Assembly& a, State& s) {
+    if (!a.fcs) return;
+    systems::FcsInputs in = a.fcs->pilot; // at rest: no rates
+    const auto c = a.fcs->model.clampToRange(a.fcs->model.calcCommand(in));
+    Vector& z = s.updZ(a.fcsSubsystem);
+    for (int i = 0; i < 4; ++i) z[i] = c[i];
+    auto& r = a.rotors[a.fcs->rotor];
+    r.controls = {c[0], c[1], c[2]};
+    a.fcs->tailPitch = c[3];
+}
+
+} // namespace rotorsim
