@@ -22,6 +22,7 @@ set(ROTORSIM_TESTS
   test_turbulence
   test_engine
   test_flight_controls
+  test_tail_rotor
 )
 foreach(t ${ROTORSIM_TESTS})
   add_executable(${t} ${t}.cpp)

@@ -218,6 +218,9 @@ void checkModel(ModelDesc& model) {
     if (model.flightControls.enabled && !rotorNames.count(model.flightControls.rotor))
         throw ModelError(file, model.flightControls.sourceLine, "flight_controls",
                          "flight_controls names unknown rotor '" + model.flightControls.rotor + "'");
+    if (model.flightControls.enabled && !model.flightControls.tailRotor.empty() && !rotorNames.count(model.flightControls.tailRotor))
+        throw ModelError(file, model.flightControls.sourceLine, "flight_controls",
+                         "flight_controls names unknown tail rotor '" + model.flightControls.tailRotor + "'");
     for (const auto& c : model.massChanges) {
         const PartDesc* p = model.findPart(c.part);
         if (!p) throw ModelError(file, 0, "mass_change", "unknown part '" + c.part + "'");

@@ -18,9 +18,11 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-Vec3 hingeAxis(HingeType t, int s) {
+Vec3 hingeAxis(HingeType t, int s, double delta3 = 0) {
     switch (t) {
-    case HingeType::Flap: return {0, -1, 0};
+    // a skewed flap hinge couples pitch to flap: rotating about (-s sin d3, -cos d3, 0) by b flaps the
+    // blade by cos(d3) b and pitches it (nose-up) by -sin(d3) b
+    case HingeType::Flap: return {-s * std::sin(delta3), -std::cos(delta3), 0};
     case HingeType::Lag: return {0, 0, double(-s)};
     case HingeType::Feather: return {double(s), 0, 0};
     case HingeType::Teeter: return {0, -1, 0};
@@ -151,11 +153,16 @@ void expandRotor(const RotorSpec& r, ModelDesc& model) {
     PartDesc hub = base(r.name + "_hub", r.parent, PartKind::Hub);
     hub.joint.type = JointType::Pin;
     hub.joint.location = r.location;
-    hub.joint.orientation = {r.shaftTiltRight, kPi - r.shaftTiltForward, 0};
+    hub.joint.orientation = r.hasHubOrientation ? r.hubOrientation : Vec3{r.shaftTiltRight, kPi - r.shaftTiltForward, 0};
     hub.joint.axis = {0, 0, double(s)};
     hub.joint.initialAngle = r.initialAzimuth;
     // a rotor whose engines start from rest starts at rest too
     hub.joint.initialRate = r.drive.mode == DriveMode::Engines && !r.engines.startRunning ? 0.0 : r.speed;
+    if (r.drive.mode == DriveMode::Geared) {
+        // starts at the driving rotor's initial speed times the ratio
+        for (const auto& other : model.rotors)
+            if (other.name == r.drive.gearedTo) hub.joint.initialRate = r.drive.gearRatio * model.findPart(other.hubPart)->joint.initialRate;
+    }
     hub.role = HingeRole::Shaft;
     hub.mass.mass = r.hubMass;
     hub.mass.Ixx = r.hubTransverseInertia;
@@ -228,7 +235,7 @@ void expandRotor(const RotorSpec& r, ModelDesc& model) {
             PartDesc p = base(bn + "_" + hingeName(h.type), parent,
                               h.type == HingeType::Feather ? PartKind::Feathering : PartKind::Hinge);
             p.joint.type = JointType::Pin;
-            p.joint.axis = hingeAxis(h.type, s);
+            p.joint.axis = hingeAxis(h.type, s, h.delta3);
             p.joint.spring = h.spring;
             p.joint.initialAngle = h.initialAngle;
             p.joint.initialRate = h.initialRate;

@@ -13,6 +13,7 @@ enum class HingeType { Flap, Lag, Feather, Teeter };
 struct HingeSpec {
     HingeType type = HingeType::Flap;
     double offset = 0;  ///< distance of the hinge from the shaft axis [m]
+    double delta3 = 0;  ///< flap hinge skew: pitch-flap coupling, pitch change = -tan(delta3) x flap [rad]
     HingeSpring spring;
     double initialAngle = 0, initialRate = 0;
     MassProperties mass; ///< optional mass of the hinge part itself (default massless)
@@ -49,6 +50,8 @@ struct RotorSpec {
     int direction = 1;
     Vec3 location;
     double shaftTiltForward = 0, shaftTiltRight = 0;
+    bool hasHubOrientation = false;
+    Vec3 hubOrientation; ///< hub joint frame (z along the rotation axis, the thrust direction) in the parent
     double radius = 0, speed = 0;
     double initialAzimuth = 0;
     RotorDrive drive;

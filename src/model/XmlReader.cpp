@@ -359,9 +359,19 @@ void readEngines(Elem& d, EngineSystemDesc& es) {
 }
 
 void readDrive(Elem& d, RotorDrive& drive, EngineSystemDesc* engines = nullptr) {
-    const std::string m = d.choice("mode", {"prescribed", "torque", "governor", "free", "engines"}, std::nullopt);
+    const std::string m = d.choice("mode", {"prescribed", "torque", "governor", "free", "engines", "geared"}, std::nullopt);
     drive.mode = m == "prescribed" ? DriveMode::PrescribedSpeed : m == "torque" ? DriveMode::ConstantTorque
-               : m == "governor" ? DriveMode::Governor : m == "free" ? DriveMode::Free : DriveMode::Engines;
+               : m == "governor" ? DriveMode::Governor : m == "free" ? DriveMode::Free
+               : m == "engines" ? DriveMode::Engines : DriveMode::Geared;
+    if (drive.mode == DriveMode::Geared) {
+        drive.gearedTo = d.attr("rotor");
+        drive.gearRatio = d.quantity("gear_ratio", kDimless, std::nullopt, "this rotor's speed / the driving rotor's");
+        drive.shaftStiffness = d.quantity("shaft_stiffness", kRotStiffness, 0.0);
+        drive.shaftDamping = d.quantity("shaft_damping", kRotDamping, -1.0);
+        if (drive.gearRatio <= 0) d.fail("gear_ratio must be positive");
+        d.finish();
+        return;
+    }
     if (drive.mode == DriveMode::Engines) {
         if (!engines) d.fail("engines are declared in a compact <rotor>'s <drive>");
         readEngines(d, *engines);
@@ -738,6 +748,9 @@ HingeSpec readHinge(Elem& e) {
     h.type = t == "flap" ? HingeType::Flap : t == "lag" ? HingeType::Lag
            : t == "feather" ? HingeType::Feather : HingeType::Teeter;
     h.active = e.boolAttr("active", true);
+    h.delta3 = e.quantity("delta3", kAngle, 0.0);
+    if (h.type != HingeType::Flap && h.delta3 != 0) e.fail("delta3 belongs on a flap hinge");
+    if (std::fabs(h.delta3) >= 1.4) e.fail("delta3 must be within +/-80 deg");
     h.offset = e.quantity("offset", kLength, h.type == HingeType::Teeter ? std::optional<double>(0.0) : std::nullopt,
                           "distance of the hinge from the shaft axis");
     readSpring(e, h.spring);
@@ -841,6 +854,11 @@ void readRotor(Elem& e, ModelDesc& model) {
     r.location = e.vec3("location", kLength, std::nullopt);
     r.shaftTiltForward = e.quantity("shaft_tilt", kAngle, 0.0);
     r.shaftTiltRight = e.quantity("shaft_tilt_lateral", kAngle, 0.0);
+    if (auto ho = e.child("hub_orientation")) {
+        auto v = ho->values(kAngle, 3);
+        r.hasHubOrientation = true;
+        r.hubOrientation = {v[0], v[1], v[2]};
+    }
     r.radius = e.quantity("radius", kLength, std::nullopt);
     r.speed = e.quantity("speed", kAngularRate, std::nullopt, "rated rotor speed, rad/s or rpm");
     r.initialAzimuth = e.quantity("initial_azimuth", kAngle, 0.0);
@@ -886,6 +904,7 @@ void readFlightControls(Elem& e, ModelDesc& m) {
     f.enabled = true;
     f.sourceLine = e.line();
     f.rotor = e.attr("rotor");
+    if (auto t = e.optAttr("tail_rotor")) f.tailRotor = *t;
     const std::string preset = e.choice("preset", {"uh60a", "none"}, std::string("none"));
     constexpr double d = 3.14159265358979323846 / 180;
     if (preset == "uh60a") { // CR-166309 control ranges (DATASHEET 11)

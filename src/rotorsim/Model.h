@@ -147,7 +147,8 @@ enum class DriveMode {
     ConstantTorque,  ///< constant drive torque
     Governor,        ///< torque = base + gain * (speed_ref - speed), clamped
     Free,            ///< no drive torque: the rotor coasts
-    Engines          ///< turboshaft engines through free turbines, freewheels and gearing (EngineDesc)
+    Engines,         ///< turboshaft engines through free turbines, freewheels and gearing (EngineDesc)
+    Geared           ///< driven from another rotor through a stiff torsional shaft (tail rotor)
 };
 
 /// One turboshaft [seed 001 4.2.7]: fuel-flow lag, gas generator, lead-lag
@@ -182,6 +183,9 @@ struct EngineSystemDesc {
 
 struct RotorDrive {
     DriveMode mode = DriveMode::PrescribedSpeed;
+    std::string gearedTo;     ///< Geared: the driving rotor
+    double gearRatio = 1;     ///< Geared: this rotor's speed / the driving rotor's speed
+    double shaftStiffness = 0, shaftDamping = -1; ///< Geared: [N m/rad], [N m s/rad]; 0 / <0: automatic
     double torque = 0;    ///< base torque [N m]
     double gain = 0;      ///< governor gain [N m s/rad]
     double maxTorque = 1e300; ///< governor torque limit [N m]
@@ -307,6 +311,7 @@ struct MassChange {
 struct FlightControlsDesc {
     bool enabled = false;
     std::string rotor;
+    std::string tailRotor;   ///< "" = none; else its theta0 follows the pedal channel
     // primary maps as [min, max] angle ranges over the pilot range (linear)
     double lateralRange = 0, longMin = 0, longMax = 0, collMin = 0, collMax = 0, pedalMin = 0, pedalMax = 0; ///< [rad]
     double collectiveToTail = 0, collectiveToLongitudinal = 0;

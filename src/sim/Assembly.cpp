@@ -197,6 +197,18 @@ Assembly::Assembly(const ModelDesc& model, bool merge) : m_model(model), matter(
                                           bodies, qs);
             ++m_numConstraints;
         }
+        if (rd.drive.mode == DriveMode::Geared) {
+            for (size_t k = 0; k < rotors.size(); ++k)
+                if (rotors[k].desc.name == rd.drive.gearedTo) rt.gearedTo = static_cast<int>(k);
+            if (rt.gearedTo < 0 || &rotors[rt.gearedTo] == &rt)
+                throw ModelError(rd.sourceFile, rd.sourceLine, "drive", "geared drive names unknown rotor '" + rd.drive.gearedTo + "'");
+            const double J = calcInertiaOutboard(hubIdx);
+            const double w = 2.5 * std::max(rd.speed, 1.0); // shaft mode above the rotor speed
+            rt.shaftK = rd.drive.shaftStiffness > 0 ? rd.drive.shaftStiffness : J * w * w;
+            rt.shaftC = rd.drive.shaftDamping >= 0 ? rd.drive.shaftDamping : 2 * 0.5 * std::sqrt(rt.shaftK * J);
+            rt.psiDriven0 = m_model.parts[hubIdx].joint.initialAngle;
+            rt.psiDriver0 = m_model.findPart(rotors[rt.gearedTo].desc.hubPart)->joint.initialAngle;
+        }
         if (rd.drive.mode == DriveMode::PrescribedSpeed) {
             if (rt.hub.qIndex != 0 || !parts[hubIdx].ownsBody)
                 throw ModelError(rd.sourceFile, rd.sourceLine, "rotor", "a prescribed-speed hub must be its own pin joint");

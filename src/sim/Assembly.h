@@ -60,6 +60,9 @@ struct RotorRuntime {
     double driveTorque = 0; ///< base torque [N m]
     double speedRef = 0;    ///< governor reference [rad/s]
     double engineMode = 2;  ///< 0 ground idle, 1 flight idle, 2 flight (engines drive mode)
+    // geared drive: driving rotor, shaft stiffness / damping, initial angles (no preload)
+    int gearedTo = -1;
+    double shaftK = 0, shaftC = 0, psiDriver0 = 0, psiDriven0 = 0;
     mutable double lastDriveTorque = 0;
 };
 
@@ -74,6 +77,7 @@ struct ContactRuntime {
 struct FcsRuntime {
     systems::FlightControls model;
     int rotor = -1;
+    int tailRotor = -1;
     mutable systems::FcsInputs pilot; ///< positions, switches-free references; rates filled from the state
     SimTK::MobilizedBodyIndex root;
     mutable double tailPitch = 0;     ///< tail-rotor collective from the actuators [rad]

@@ -43,6 +43,7 @@ public:
         auto& r = m_a->rotors[f.rotor];
         r.controls = {z[0], z[1], z[2]};
         f.tailPitch = z[3];
+        if (f.tailRotor >= 0) m_a->rotors[f.tailRotor].controls.theta0 = z[3];
         return 0;
     }
     int realizeSubsystemAccelerationImpl(const State& s) const override {
@@ -85,8 +86,10 @@ void addFlightControls(Assembly& a) {
     const auto& d = a.getModel().flightControls;
     if (!d.enabled) return;
     auto f = std::make_shared<FcsRuntime>(FcsRuntime{systems::FlightControls(makeParams(d))});
-    for (size_t k = 0; k < a.rotors.size(); ++k)
+    for (size_t k = 0; k < a.rotors.size(); ++k) {
         if (a.rotors[k].desc.name == d.rotor) f->rotor = static_cast<int>(k);
+        if (a.rotors[k].desc.name == d.tailRotor) f->tailRotor = static_cast<int>(k);
+    }
     f->pilot.lateral = d.lateral;
     f->pilot.longitudinal = d.longitudinal;
     f->pilot.collective = d.collective;
@@ -107,6 +110,7 @@ void initFlightControls(const Assembly& a, State& s) {
     auto& r = a.rotors[a.fcs->rotor];
     r.controls = {c[0], c[1], c[2]};
     a.fcs->tailPitch = c[3];
+    if (a.fcs->tailRotor >= 0) a.rotors[a.fcs->tailRotor].controls.theta0 = c[3];
 }
 
 } // namespace rotorsim

@@ -80,6 +80,16 @@ public:
         for (const auto& r : m_a->rotors) {
             double tau = 0;
             switch (r.desc.drive.mode) {
+            case DriveMode::Geared: {
+                // torsional shaft from the driving rotor: tau on this hub, -G tau on the driver
+                const auto& d = m_a->rotors[r.gearedTo];
+                const double G = r.desc.drive.gearRatio;
+                const double e = G * (d.hub.getQ(m_a->matter, s) - r.psiDriver0) - (r.hub.getQ(m_a->matter, s) - r.psiDriven0);
+                const double ed = G * d.hub.getU(m_a->matter, s) - r.hub.getU(m_a->matter, s);
+                tau = r.shaftK * e + r.shaftC * ed;
+                d.hub.applyTorque(m_a->matter, s, -G * tau, mobilityForces);
+                break;
+            }
             case DriveMode::ConstantTorque: tau = r.driveTorque; break;
             case DriveMode::Governor:
                 tau = r.driveTorque + r.desc.drive.gain * (r.speedRef - r.hub.getU(m_a->matter, s));
@@ -91,7 +101,17 @@ public:
             if (tau != 0) r.hub.applyTorque(m_a->matter, s, tau, mobilityForces);
         }
     }
-    Real calcPotentialEnergy(const State&) const override { return 0; }
+    Real calcPotentialEnergy(const State& s) const override {
+        double pe = 0;
+        for (const auto& r : m_a->rotors) {
+            if (r.desc.drive.mode != DriveMode::Geared) continue;
+            const auto& d = m_a->rotors[r.gearedTo];
+            const double e = r.desc.drive.gearRatio * (d.hub.getQ(m_a->matter, s) - r.psiDriver0) -
+                             (r.hub.getQ(m_a->matter, s) - r.psiDriven0);
+            pe += 0.5 * r.shaftK * e * e;
+        }
+        return pe;
+    }
 
 private:
     const Assembly* m_a;
@@ -231,7 +251,8 @@ void addHingeForces(Assembly& a) {
 void addDriveForces(Assembly& a) {
     bool any = false;
     for (const auto& r : a.rotors)
-        any = any || r.desc.drive.mode == DriveMode::ConstantTorque || r.desc.drive.mode == DriveMode::Governor;
+        any = any || r.desc.drive.mode == DriveMode::ConstantTorque || r.desc.drive.mode == DriveMode::Governor ||
+              r.desc.drive.mode == DriveMode::Geared;
     if (any) Force::Custom(a.forces, new DriveForceImpl(&a));
 }
 
