@@ -21,11 +21,12 @@ TEST_P(ShippedModel, AssemblesAndRuns) {
     EXPECT_NEAR(sim.getTime(), 0.5, 1e-9);
     for (double v : sim.getChannels()) EXPECT_TRUE(std::isfinite(v));
     static const std::regex unit(R"re(.*_(s|m|m_s|deg|deg_s|rad_s|rpm|revs|N_m|N|Pa|1)$)re");
+    // (the complete aircraft starts on the ground: no free fall)
     for (const auto& n : sim.getChannelNames()) EXPECT_TRUE(std::regex_match(n, unit)) << n << " names no unit";
     // free fall under gravity with nothing else acting on the aircraft as a whole
     bool aero = false;
     for (const auto& r : model.rotors) aero = aero || r.aero.enabled;
-    if (!aero && model.settings.gravity > 0 && model.parts[0].joint.type == rotorsim::JointType::Free) {
+    if (!aero && model.parts[0].contacts.empty() && model.settings.gravity > 0 && model.parts[0].joint.type == rotorsim::JointType::Free) {
         const double g = model.settings.gravity;
         // the mass centre accelerates at g; the root origin nearly so
         EXPECT_NEAR(sim.getChannel("vd_m_s"), g * 0.5, 0.05 * g * 0.5) << GetParam();
@@ -33,7 +34,7 @@ TEST_P(ShippedModel, AssemblesAndRuns) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Models, ShippedModel,
-                         ::testing::Values("uh60a_articulated", "bo105_hingeless", "teeter2", "fuselage_only"));
+                         ::testing::Values("uh60a_articulated", "bo105_hingeless", "teeter2", "fuselage_only", "uh60a"));
 
 TEST(ShippedModels, ChannelsNameEveryBladeHinge) {
     auto m = rotorsim::loadModel(rt::sourcePath("models/uh60a_articulated.xml"));
