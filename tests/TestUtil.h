@@ -31,33 +31,6 @@ inline double zeroCrossingFrequency(const std::vector<double>& t, const std::vec
     return 2 * kPi * static_cast<double>(tc.size() - 1) / (tc.back() - tc.front());
 }
 
-/// Frequency [rad/s] of the largest Hann-windowed DFT magnitude of y(t)
-/// (mean removed) on a fine grid in [wLo, wHi]; also returns that magnitude
-/// (amplitude of a pure sinusoid of that frequency).
-inline double dftPeak(const std::vector<double>& t, const std::vector<double>& y, double wLo, double wHi,
-                      double* amplitude = nullptr, int gridPoints = 4000) {
-    const size_t n = y.size();
-    double mean = 0;
-    for (double v : y) mean += v;
-    mean /= n;
-    const double T = t.back() - t.front();
-    double best = -1, bestW = wLo;
-    for (int g = 0; g <= gridPoints; ++g) {
-        const double w = wLo + (wHi - wLo) * g / gridPoints;
-        std::complex<double> s = 0;
-        double wsum = 0;
-        for (size_t i = 0; i < n; ++i) {
-            const double win = 0.5 - 0.5 * std::cos(2 * kPi * (t[i] - t.front()) / T);
-            s += win * (y[i] - mean) * std::exp(std::complex<double>(0, -w * t[i]));
-            wsum += win;
-        }
-        const double mag = 2 * std::abs(s) / wsum;
-        if (mag > best) { best = mag; bestW = w; }
-    }
-    if (amplitude) *amplitude = best;
-    return bestW;
-}
-
 /// Hann-windowed DFT magnitude of y (mean removed) at angular frequency w.
 inline double dftMagnitude(const std::vector<double>& t, const std::vector<double>& y, double w) {
     const size_t n = y.size();
@@ -73,6 +46,21 @@ inline double dftMagnitude(const std::vector<double>& t, const std::vector<doubl
         wsum += win;
     }
     return 2 * std::abs(s) / wsum;
+}
+
+/// Frequency [rad/s] of the largest Hann-windowed DFT magnitude of y(t)
+/// (mean removed) on a fine grid in [wLo, wHi]; also returns that magnitude
+/// (amplitude of a pure sinusoid of that frequency).
+inline double dftPeak(const std::vector<double>& t, const std::vector<double>& y, double wLo, double wHi,
+                      double* amplitude = nullptr, int gridPoints = 4000) {
+    double best = -1, bestW = wLo;
+    for (int g = 0; g <= gridPoints; ++g) {
+        const double w = wLo + (wHi - wLo) * g / gridPoints;
+        const double mag = dftMagnitude(t, y, w);
+        if (mag > best) { best = mag; bestW = w; }
+    }
+    if (amplitude) *amplitude = best;
+    return bestW;
 }
 
 /// Peak of the windowed DFT in [wLo, wHi]: coarse grid, then golden-section

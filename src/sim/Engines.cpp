@@ -12,6 +12,8 @@
 //              Wf_cmd = clamp(Kp e + Ki I, Wf_i, 1); ground idle: Wf_cmd = Wf_i; flight idle: the flight-idle fuel.
 #include "sim/Engines.h"
 
+#include "sim/StateSubsystem.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -45,62 +47,37 @@ double wfCommand(const RotorRuntime& r, double omega, double integral) {
     }
 }
 
-class EngineGuts : public Subsystem::Guts {
-public:
-    explicit EngineGuts(const Assembly* a) : Subsystem::Guts("rotorsim engines", "1"), m_a(a) {}
-    Subsystem::Guts* cloneImpl() const override { return new EngineGuts(*this); }
-    int realizeSubsystemTopologyImpl(State& s) const override {
-        int n = 0;
-        for (const auto& r : m_a->rotors)
-            if (r.engines) n += r.engines->nStates;
-        allocateZ(s, Vector(n, 0.0));
-        return 0;
-    }
-    int realizeSubsystemAccelerationImpl(const State& s) const override {
-        Vector& zdot = updZDot(s);
-        const Vector& z = getZ(s);
-        for (const auto& r : m_a->rotors) {
-            if (!r.engines) continue;
-            const auto& es = *r.engines;
-            const double omega = r.hub.getU(m_a->matter, s);
-            const int iI = es.zStart + kPerEngine * static_cast<int>(es.desc.engines.size());
-            const double e = (r.speedRef - omega) / std::max(r.speedRef, 1e-9);
-            const double unclamped = es.desc.governorKp * e + es.desc.governorKi * z[iI];
-            const double wfIdle = es.desc.engines.front().wfIdle;
-            // integrate unless saturated and the error pushes further into the limit
-            const bool sat = (unclamped >= 1.0 && e > 0) || (unclamped <= wfIdle && e < 0);
-            zdot[iI] = std::lround(r.engineMode) == 2 && !sat ? e : 0.0;
-            for (size_t k = 0; k < es.desc.engines.size(); ++k) {
-                const auto& en = es.desc.engines[k];
-                const int i = es.zStart + kPerEngine * static_cast<int>(k);
-                const double wf = z[i], ng = z[i + 1], x = z[i + 2], wt = z[i + 3];
-                const double cmd = wfCommand(r, omega, z[iI]);
-                const double ngc = std::max(ng, 0.2);
-                const double T2 = en.torqueLag / ngc, T1 = en.torqueLead / ngc;
-                const double qs = staticTorque(en, ng, wt);
-                const double qt = x + (T1 / T2) * (qs - x);
-                const double qc = std::max(0.0, en.clutchDamping * (wt - es.desc.gearRatio * omega));
-                zdot[i] = (cmd - wf) / en.fuelLag;
-                zdot[i + 1] = (ngSteady(en, wf) - ng) / (en.ggTimeConstant / ngc);
-                zdot[i + 2] = (qs - x) / T2;
-                const double ql = en.turbineLoss * en.ratedTorque * (wt / en.ratedTurbineSpeed) * (wt / en.ratedTurbineSpeed);
-                zdot[i + 3] = (qt - ql - qc) / en.turbineInertia;
-            }
+// Derivatives of every engine state and governor integral.
+void calcEngineRates(const Assembly& a, const State& s, const Vector& z, Vector& zdot) {
+    for (const auto& r : a.rotors) {
+        if (!r.engines) continue;
+        const auto& es = *r.engines;
+        const double omega = r.hub.getU(a.matter, s);
+        const int iI = es.zStart + kPerEngine * static_cast<int>(es.desc.engines.size());
+        const double e = (r.speedRef - omega) / std::max(r.speedRef, 1e-9);
+        const double unclamped = es.desc.governorKp * e + es.desc.governorKi * z[iI];
+        const double wfIdle = es.desc.engines.front().wfIdle;
+        // integrate unless saturated and the error pushes further into the limit
+        const bool sat = (unclamped >= 1.0 && e > 0) || (unclamped <= wfIdle && e < 0);
+        zdot[iI] = std::lround(r.engineMode) == 2 && !sat ? e : 0.0;
+        for (size_t k = 0; k < es.desc.engines.size(); ++k) {
+            const auto& en = es.desc.engines[k];
+            const int i = es.zStart + kPerEngine * static_cast<int>(k);
+            const double wf = z[i], ng = z[i + 1], x = z[i + 2], wt = z[i + 3];
+            const double cmd = wfCommand(r, omega, z[iI]);
+            const double ngc = std::max(ng, 0.2);
+            const double T2 = en.torqueLag / ngc, T1 = en.torqueLead / ngc;
+            const double qs = staticTorque(en, ng, wt);
+            const double qt = x + (T1 / T2) * (qs - x);
+            const double qc = std::max(0.0, en.clutchDamping * (wt - es.desc.gearRatio * omega));
+            zdot[i] = (cmd - wf) / en.fuelLag;
+            zdot[i + 1] = (ngSteady(en, wf) - ng) / (en.ggTimeConstant / ngc);
+            zdot[i + 2] = (qs - x) / T2;
+            const double ql = en.turbineLoss * en.ratedTorque * (wt / en.ratedTurbineSpeed) * (wt / en.ratedTurbineSpeed);
+            zdot[i + 3] = (qt - ql - qc) / en.turbineInertia;
         }
-        return 0;
     }
-
-private:
-    const Assembly* m_a;
-};
-
-class EngineSubsystem : public Subsystem {
-public:
-    EngineSubsystem(MultibodySystem& sys, const Assembly* a) {
-        adoptSubsystemGuts(new EngineGuts(a));
-        sys.adoptSubsystem(*this);
-    }
-};
+}
 
 class EngineHubForce : public Force::Custom::Implementation {
 public:
@@ -183,7 +160,10 @@ void addEngines(Assembly& a) {
         r.engineMode = es->desc.mode;
     }
     if (n == 0) return;
-    EngineSubsystem sub(a.system, &a);
+    const Assembly* ap = &a;
+    StateSubsystem sub(a.system, "rotorsim engines",
+                       {[n] { return n; }, nullptr,
+                        [ap](const State& s, const Vector& z, Vector& zdot) { calcEngineRates(*ap, s, z, zdot); }});
     a.engineSubsystem = sub.getMySubsystemIndex();
     Force::Custom(a.forces, new EngineHubForce(&a));
 }

@@ -6,6 +6,7 @@
 #include "sim/Assembly.h"
 
 #include "rotorsim/Error.h"
+#include "sim/StateSubsystem.h"
 
 namespace rotorsim {
 
@@ -28,44 +29,6 @@ systems::FcsParams makeParams(const FlightControlsDesc& d) {
     p.actuatorRateLimit = d.actuatorRateLimit;
     return p;
 }
-
-class FcsGuts : public Subsystem::Guts {
-public:
-    explicit FcsGuts(const Assembly* a) : Subsystem::Guts("rotorsim flight controls", "1"), m_a(a) {}
-    Subsystem::Guts* cloneImpl() const override { return new FcsGuts(*this); }
-    int realizeSubsystemTopologyImpl(State& s) const override {
-        allocateZ(s, Vector(4, 0.0));
-        return 0;
-    }
-    int realizeSubsystemTimeImpl(const State& s) const override {
-        const Vector& z = getZ(s);
-        auto& f = *m_a->fcs;
-        auto& r = m_a->rotors[f.rotor];
-        r.controls = {z[0], z[1], z[2]};
-        f.tailPitch = z[3];
-        if (f.tailRotor >= 0) m_a->rotors[f.tailRotor].controls.theta0 = z[3];
-        return 0;
-    }
-    int realizeSubsystemAccelerationImpl(const State& s) const override {
-        const auto& f = *m_a->fcs;
-        const Vector& z = getZ(s);
-        const auto rates = f.model.calcActuatorRates({z[0], z[1], z[2], z[3]}, calcFcsInputs(*m_a, s));
-        Vector& zd = updZDot(s);
-        for (int i = 0; i < 4; ++i) zd[i] = rates[i];
-        return 0;
-    }
-
-private:
-    const Assembly* m_a;
-};
-
-class FcsSubsystem : public Subsystem {
-public:
-    FcsSubsystem(MultibodySystem& sys, const Assembly* a) {
-        adoptSubsystemGuts(new FcsGuts(a));
-        sys.adoptSubsystem(*this);
-    }
-};
 
 } // namespace
 
@@ -97,7 +60,21 @@ void addFlightControls(Assembly& a) {
     for (const auto& p : a.parts)
         if (p.isFree) f->root = p.mobod;
     a.fcs = f;
-    FcsSubsystem sub(a.system, &a);
+    const Assembly* ap = &a;
+    StateSubsystem sub(
+        a.system, "rotorsim flight controls",
+        {[] { return 4; },
+         // before constraints and forces read them, the actuators become the swashplate controls
+         [ap](const State&, const Vector& z) {
+             const auto& fc = *ap->fcs;
+             ap->rotors[fc.rotor].controls = {z[0], z[1], z[2]};
+             fc.tailPitch = z[3];
+             if (fc.tailRotor >= 0) ap->rotors[fc.tailRotor].controls.theta0 = z[3];
+         },
+         [ap](const State& s, const Vector& z, Vector& zdot) {
+             const auto rates = ap->fcs->model.calcActuatorRates({z[0], z[1], z[2], z[3]}, calcFcsInputs(*ap, s));
+             for (int i = 0; i < 4; ++i) zdot[i] = rates[i];
+         }});
     a.fcsSubsystem = sub.getMySubsystemIndex();
 }
 

@@ -1,5 +1,7 @@
 #include "sim/RotorAero.h"
 
+#include "sim/StateSubsystem.h"
+
 #include "aero/BladeElement.h"
 #include "aero/Inflow.h"
 #include "rotorsim/Error.h"
@@ -78,64 +80,38 @@ private:
     const RotorRuntime* m_r;
 };
 
-/// Owns the inflow states of every aerodynamic rotor and integrates them:
+/// The inflow states of every aerodynamic rotor:
 /// d(lambda)/dt = Omega * d(lambda)/d(tau) from the Pitt-Peters equations
 /// (their mean row alone for the uniform and Mangler-Squire models).
-class InflowGuts : public Subsystem::Guts {
-public:
-    explicit InflowGuts(const Assembly* a) : Subsystem::Guts("rotorsim inflow", "1"), m_a(a) {}
-    Subsystem::Guts* cloneImpl() const override { return new InflowGuts(*this); }
-    int realizeSubsystemTopologyImpl(State& s) const override {
-        int n = 0;
-        for (const auto& r : m_a->rotors)
-            if (r.aero) n += r.aero->nStates;
-        allocateZ(s, Vector(n, 0.0));
-        return 0;
-    }
-    int realizeSubsystemAccelerationImpl(const State& s) const override {
-        Vector& zdot = updZDot(s);
-        const Vector& z = getZ(s);
-        for (const auto& r : m_a->rotors) {
-            if (!r.aero || r.aero->nStates == 0) continue;
-            const auto& ar = *r.aero;
-            const RotorLoadsNow& L = ar.last;
-            const double omega = std::max(std::fabs(L.omega), 1e-3);
-            if (ar.desc.inflow == InflowModel::Annulus) {
-                // per annulus: M0 dl/dtau = C_k - 2 F_k l V_k, steady = blade-element momentum
-                for (int k = 0; k < ar.nStates; ++k) {
-                    const double l = z[ar.zStart + k];
-                    const double V = std::sqrt(L.mu * L.mu + (L.lambdaClimb + l) * (L.lambdaClimb + l));
-                    const double F = L.annulusF.empty() ? 1.0 : std::max(L.annulusF[k], 1e-3);
-                    const double C = L.annulusC.empty() ? 0.0 : L.annulusC[k];
-                    zdot[ar.zStart + k] = omega * (C - 2 * F * l * std::max(V, 1e-4)) / aero::kPittPetersM0;
-                }
-                continue;
+void calcInflowRates(const Assembly& a, const State& s, const Vector& z, Vector& zdot) {
+    for (const auto& r : a.rotors) {
+        if (!r.aero || r.aero->nStates == 0) continue;
+        const auto& ar = *r.aero;
+        const RotorLoadsNow& L = ar.last;
+        const double omega = std::max(std::fabs(L.omega), 1e-3);
+        if (ar.desc.inflow == InflowModel::Annulus) {
+            // per annulus: M0 dl/dtau = C_k - 2 F_k l V_k, steady = blade-element momentum
+            for (int k = 0; k < ar.nStates; ++k) {
+                const double l = z[ar.zStart + k];
+                const double V = std::sqrt(L.mu * L.mu + (L.lambdaClimb + l) * (L.lambdaClimb + l));
+                const double F = L.annulusF.empty() ? 1.0 : std::max(L.annulusF[k], 1e-3);
+                const double C = L.annulusC.empty() ? 0.0 : L.annulusC[k];
+                zdot[ar.zStart + k] = omega * (C - 2 * F * l * std::max(V, 1e-4)) / aero::kPittPetersM0;
             }
-            if (ar.nStates == 1) {
-                // mean row alone: M0 dlambda/dtau = CT - 2 V_T lambda0 (steady: momentum / Glauert)
-                const double l0 = z[ar.zStart];
-                const aero::MassFlow mf = aero::calcMassFlow(L.mu, L.lambdaClimb, l0);
-                zdot[ar.zStart] = omega * (L.CT - 2 * mf.VT * l0) / aero::kPittPetersM0;
-                continue;
-            }
-            const std::array<double, 3> lam{z[ar.zStart], z[ar.zStart + 1], z[ar.zStart + 2]};
-            const auto rates = aero::calcPittPetersRates(lam, L.CT, L.CS, L.CC, L.mu, L.lambdaClimb);
-            for (int k = 0; k < 3; ++k) zdot[ar.zStart + k] = omega * rates[k];
+            continue;
         }
-        return 0;
+        if (ar.nStates == 1) {
+            // mean row alone: M0 dlambda/dtau = CT - 2 V_T lambda0 (steady: momentum / Glauert)
+            const double l0 = z[ar.zStart];
+            const aero::MassFlow mf = aero::calcMassFlow(L.mu, L.lambdaClimb, l0);
+            zdot[ar.zStart] = omega * (L.CT - 2 * mf.VT * l0) / aero::kPittPetersM0;
+            continue;
+        }
+        const std::array<double, 3> lam{z[ar.zStart], z[ar.zStart + 1], z[ar.zStart + 2]};
+        const auto rates = aero::calcPittPetersRates(lam, L.CT, L.CS, L.CC, L.mu, L.lambdaClimb);
+        for (int k = 0; k < 3; ++k) zdot[ar.zStart + k] = omega * rates[k];
     }
-
-private:
-    const Assembly* m_a;
-};
-
-class InflowSubsystem : public Subsystem {
-public:
-    InflowSubsystem(MultibodySystem& sys, const Assembly* a) {
-        adoptSubsystemGuts(new InflowGuts(a));
-        sys.adoptSubsystem(*this);
-    }
-};
+}
 
 } // namespace
 
@@ -257,7 +233,10 @@ void addRotorAerodynamics(Assembly& a) {
         Force::Custom(a.forces, new RotorAeroForce(&a, &rt));
     }
     if (zCount > 0) {
-        InflowSubsystem sub(a.system, &a);
+        const Assembly* ap = &a;
+        StateSubsystem sub(a.system, "rotorsim inflow",
+                           {[zCount] { return zCount; }, nullptr,
+                            [ap](const State& s, const Vector& z, Vector& zdot) { calcInflowRates(*ap, s, z, zdot); }});
         a.inflowSubsystem = sub.getMySubsystemIndex();
     }
 }
