@@ -54,7 +54,7 @@ TEST(Engine, CollectiveStepRecoveryMatchesLinearisedGovernor) {
     const double t0 = sim.getTime();
     std::vector<double> t, e;
     double minW = 1e9;
-    while (sim.getTime() < t0 + 30) {
+    while (sim.getTime() < t0 + 60) { // the slowest pair has a period of ~10-20 s
         sim.step();
         const double w = sim.getChannel("main_omega_rad_s");
         minW = std::min(minW, w);

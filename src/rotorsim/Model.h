@@ -159,7 +159,7 @@ struct EngineDesc {
     double ratedTorque = 0;       ///< turbine torque at Ng = 1 and rated turbine speed [N m]
     double ratedTurbineSpeed = 0; ///< [rad/s]
     double turbineInertia = 0;    ///< power turbine and its shafting [kg m^2]
-    double clutchDamping = 0;     ///< freewheel coupling [N m s/rad]: torque max(0, c (w_t - G w_r))
+    double clutchDamping = 0;     ///< freewheel coupling [N m s/rad]: torque ~ max(0, c (w_t - G w_r)), smoothed over 0.5 rad/s
     double ngIdle = 0.6;          ///< Ng at idle fuel flow
     double wfIdle = 0.15;         ///< fuel flow that holds Ng at ngIdle
     double fuelLag = 0.05;        ///< fuel metering time constant [s]

@@ -6,7 +6,9 @@
 //   torque:    Q_s = Q_r p(Ng) max(0, 2 - w_t / w_tr),  p = (max(0, Ng - 0.5) / 0.5)^2
 //              lead-lag (1 + T1 s)/(1 + T2 s), T1, T2 ~ 1/Ng:  dx/dt = (Q_s - x)/T2,  Q_t = x + (T1/T2)(Q_s - x)
 //   turbine:   J_t dw_t/dt = Q_t - Q_loss - Q_c,  Q_loss = k Q_r (w_t / w_tr)^2 (windage, bearings),
-//              freewheel Q_c = max(0, c (w_t - G W))  (disengages on rotor overspeed)
+//              freewheel Q_c = c eps ln(1 + exp((w_t - G W)/eps)), a smooth max(0, c (w_t - G W)), eps = 0.5 rad/s:
+//              a hard one-sided switch chatters between integrator stages (stiff coupling), the smooth one
+//              does not; it still disengages on rotor overspeed (exactly 0 beyond ~40 eps)
 //   hub:       Q_hub = G (1 - loss) sum Q_c - Q_acc tanh(W / 1 rad/s)
 //   governor (flight mode): e = (W_ref - W)/W_ref, dI/dt = e (held while the command is saturated),
 //              Wf_cmd = clamp(Kp e + Ki I, Wf_i, 1); ground idle: Wf_cmd = Wf_i; flight idle: the flight-idle fuel.
@@ -32,6 +34,14 @@ double ngSteady(const EngineDesc& e, double wf) {
 double staticTorque(const EngineDesc& e, double ng, double wt) {
     const double p = std::max(0.0, ng - 0.5) / 0.5;
     return e.ratedTorque * p * p * std::max(0.0, 2 - wt / e.ratedTurbineSpeed);
+}
+
+constexpr double kClutchSmoothing = 0.5; // [rad/s] at the turbine
+
+double clutchTorque(const EngineDesc& e, double slip) {
+    const double x = slip / kClutchSmoothing;
+    const double sp = x > 30 ? x : std::log1p(std::exp(x)); // softplus, exact in double far from 0
+    return e.clutchDamping * kClutchSmoothing * sp;
 }
 
 double wfCommand(const RotorRuntime& r, double omega, double integral) {
@@ -113,7 +123,7 @@ EngineOutputs calcEngine(const Assembly& a, const RotorRuntime& r, int k, const 
     o.turbineSpeed = z[i + 3];
     const double qs = staticTorque(en, o.ng, o.turbineSpeed);
     o.turbineTorque = z[i + 2] + (en.torqueLead / en.torqueLag) * (qs - z[i + 2]);
-    o.clutchTorque = std::max(0.0, en.clutchDamping * (o.turbineSpeed - es.desc.gearRatio * omega));
+    o.clutchTorque = clutchTorque(en, o.turbineSpeed - es.desc.gearRatio * omega);
     return o;
 }
 
