@@ -23,6 +23,7 @@ set(ROTORSIM_TESTS
   test_engine
   test_flight_controls
   test_tail_rotor
+  test_power_balance
 )
 foreach(t ${ROTORSIM_TESTS})
   add_executable(${t} ${t}.cpp)

@@ -98,6 +98,16 @@ public:
     Vec3 calcAngularMomentum() const;
     /// System linear momentum in ground [kg m/s].
     Vec3 calcLinearMomentum() const;
+    /// Diagnostic: generalized force on a rotor's shaft (hub) coordinate from
+    /// each force element, in the order the elements were built (gravity
+    /// included) [N m]. A power-balance aid.
+    std::vector<double> calcShaftTorqueByForce(const std::string& rotor) const;
+    /// Diagnostic: power each force element delivers to the multibody system
+    /// (generalized force times generalized speed), same order [W]. Their sum
+    /// is the rate of change of kinetic energy.
+    std::vector<double> calcPowerByForce() const;
+    /// Kinetic energy of the multibody system [J].
+    double calcKineticEnergy() const;
 
     const ModelDesc& getModel() const;
     /// Flush the CSV file.

@@ -79,7 +79,7 @@ void calcEngineRates(const Assembly& a, const State& s, const Vector& z, Vector&
             const double T2 = en.torqueLag / ngc, T1 = en.torqueLead / ngc;
             const double qs = staticTorque(en, ng, wt);
             const double qt = x + (T1 / T2) * (qs - x);
-            const double qc = std::max(0.0, en.clutchDamping * (wt - es.desc.gearRatio * omega));
+            const double qc = clutchTorque(en, wt - es.desc.gearRatio * omega); // the torque the hub receives
             zdot[i] = (cmd - wf) / en.fuelLag;
             zdot[i + 1] = (ngSteady(en, wf) - ng) / (en.ggTimeConstant / ngc);
             zdot[i + 2] = (qs - x) / T2;

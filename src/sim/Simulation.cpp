@@ -543,6 +543,51 @@ Vec3 Simulation::calcAngularMomentum() const {
     return Vec3{h[0][0], h[0][1], h[0][2]};
 }
 
+std::vector<double> Simulation::calcShaftTorqueByForce(const std::string& rotor) const {
+    const auto& a = m_impl->asmb;
+    for (const auto& r : a.rotors) {
+        if (r.desc.name != rotor) continue;
+        const State& s = m_impl->state();
+        a.system.realize(s, Stage::Dynamics);
+        const MobilizedBody& mb = a.matter.getMobilizedBody(r.hub.mobod);
+        const int ui = mb.getFirstUIndex(s) + r.hub.qIndex;
+        std::vector<double> out;
+        const int nb = a.matter.getNumBodies();
+        for (int k = 0; k < a.forces.getNumForces(); ++k) {
+            Vector_<SpatialVec> F(nb, SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0)));
+            Vector_<SimTK::Vec3> P(a.matter.getNumParticles(), SimTK::Vec3(0));
+            Vector m(s.getNU(), 0.0), f;
+            a.forces.getForce(ForceIndex(k)).calcForceContribution(s, F, P, m);
+            a.matter.multiplyBySystemJacobianTranspose(s, F, f);
+            out.push_back(r.hub.qSign * (f[ui] + m[ui]));
+        }
+        return out;
+    }
+    throw UsageError("no rotor '" + rotor + "'");
+}
+
+std::vector<double> Simulation::calcPowerByForce() const {
+    const auto& a = m_impl->asmb;
+    const State& s = m_impl->state();
+    a.system.realize(s, Stage::Dynamics);
+    const int nb = a.matter.getNumBodies();
+    std::vector<double> out;
+    for (int k = 0; k < a.forces.getNumForces(); ++k) {
+        Vector_<SpatialVec> F(nb, SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0)));
+        Vector_<SimTK::Vec3> P(a.matter.getNumParticles(), SimTK::Vec3(0));
+        Vector m(s.getNU(), 0.0), f;
+        a.forces.getForce(ForceIndex(k)).calcForceContribution(s, F, P, m);
+        a.matter.multiplyBySystemJacobianTranspose(s, F, f);
+        out.push_back(~(f + m) * s.getU());
+    }
+    return out;
+}
+
+double Simulation::calcKineticEnergy() const {
+    const State& s = m_impl->kinematics();
+    return m_impl->asmb.matter.calcKineticEnergy(s);
+}
+
 Vec3 Simulation::calcLinearMomentum() const {
     const SpatialVec h = m_impl->asmb.matter.calcSystemCentralMomentum(m_impl->kinematics());
     return Vec3{h[1][0], h[1][1], h[1][2]};
