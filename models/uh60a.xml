@@ -93,19 +93,25 @@
     <radius value="8.18" unit="m"/>
     <speed value="27" unit="rad/s"/>
     <!-- two T700-GE-700 size engines: 1163 kW at 20 900 rpm = 2188 rad/s -> 531 N m each (J84, DATASHEET 12);
-         gear ratio 2188/27 = 81.0; engine dynamics, losses, clutch and governor values are estimates -->
+         gear ratio 2188/27 = 81.0; engine dynamics, losses, clutch and governor values are estimates.
+         Clutch damping 30 N m s/rad: an engaged freewheel slips 17.7 rad/s (0.8 %) at rated torque;
+         a stiffer one is faster than the 1 ms step can follow (see the hub below) -->
     <drive mode="engines" engine_mode="flight" engine_start="stopped">
       <gear_ratio value="81.0"/><loss value="0.03"/><accessory_torque value="500" unit="N*m"/>
       <governor_kp value="4"/><governor_ki value="1.5" unit="1/s"/>
       <engine name="e1"><rated_torque value="531" unit="N*m"/><rated_turbine_speed value="2188" unit="rad/s"/>
-        <turbine_inertia value="0.6" unit="kg*m^2"/><clutch_damping value="200" unit="N*m*s/rad"/></engine>
+        <turbine_inertia value="0.6" unit="kg*m^2"/><clutch_damping value="30" unit="N*m*s/rad"/></engine>
       <engine name="e2"><rated_torque value="531" unit="N*m"/><rated_turbine_speed value="2188" unit="rad/s"/>
-        <turbine_inertia value="0.6" unit="kg*m^2"/><clutch_damping value="200" unit="N*m*s/rad"/></engine>
+        <turbine_inertia value="0.6" unit="kg*m^2"/><clutch_damping value="30" unit="N*m*s/rad"/></engine>
     </drive>
-    <!-- hub mass and inertia are not in the reference data: engineering estimate -->
+    <!-- hub mass and inertia are not in the reference data: engineering estimate. The polar
+         inertia is the hub's plus the main transmission's rotating parts referred to the rotor
+         shaft (~6 % of the rotor's 9.8e3 kg m^2). The bare hub (~60 kg m^2) under the lag
+         dampers, freewheels and tail shaft makes couplings too fast for a 1 ms step: the
+         simulation warns, and the work-energy balance fails (docs/verification.md). -->
     <hub>
       <mass value="300" unit="kg"/>
-      <polar_inertia value="60" unit="kg*m^2"/>
+      <polar_inertia value="600" unit="kg*m^2"/>
     </hub>
     <!-- coincident flap and lag hinges at e = 0.38 m (CR-166309), pitch bearing at the same point -->
     <hinge type="flap">

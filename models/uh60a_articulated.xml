@@ -90,10 +90,14 @@
       <theta1s value="-2" unit="deg"/>
       <theta1c value="1" unit="deg"/>
     </controls>
-    <!-- hub mass and inertia are not in the reference data: engineering estimate -->
+    <!-- hub mass and inertia are not in the reference data: engineering estimate. The polar
+         inertia is the hub's plus the main transmission's rotating parts referred to the rotor
+         shaft (~6 % of the rotor's 9.8e3 kg m^2). The bare hub (~60 kg m^2) under the lag
+         dampers, freewheels and tail shaft makes couplings too fast for a 1 ms step: the
+         simulation warns, and the work-energy balance fails (docs/verification.md). -->
     <hub>
       <mass value="300" unit="kg"/>
-      <polar_inertia value="60" unit="kg*m^2"/>
+      <polar_inertia value="600" unit="kg*m^2"/>
     </hub>
     <!-- coincident flap and lag hinges at e = 0.38 m (CR-166309), pitch bearing at the same point -->
     <hinge type="flap">

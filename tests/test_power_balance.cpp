@@ -46,6 +46,31 @@ void checkBalance(const std::string& model, double t0, double span) {
 
 TEST(PowerBalance, GovernedTeeteringRotorOnFreeFuselage) { checkBalance("models/teeter2.xml", 1.0, 1.0); }
 TEST(PowerBalance, FuselageOnly) { checkBalance("models/fuselage_only.xml", 0.5, 1.0); }
+// the shipped UH-60A models: governed articulated rotor; the complete aircraft in the
+// engine run-up (freewheels engaged) and governed on the ground (geared tail rotor)
+TEST(PowerBalance, Uh60aArticulated) { checkBalance("models/uh60a_articulated.xml", 3.0, 1.0); }
+TEST(PowerBalance, Uh60aRunUp) { checkBalance("models/uh60a.xml", 4.0, 1.0); }
+TEST(PowerBalance, Uh60aGoverned) { checkBalance("models/uh60a.xml", 12.0, 1.0); }
+
+// A bare hub under the freewheels, lag dampers and tail shaft: the simulation
+// says the step is too coarse (and the balance above would fail: measured
+// 10 % to 50x off at 1 ms, docs/verification.md).
+TEST(PowerBalance, WarnsWhenHubCouplingsOutrunTheStep) {
+    rotorsim::ModelDesc m = rotorsim::loadModel(rt::sourcePath("models/uh60a.xml"));
+    {
+        rotorsim::Simulation sim(m, rotorsim::SimulationOptions{});
+        EXPECT_TRUE(sim.getWarnings().empty()) << sim.getWarnings().front();
+    }
+    for (auto& p : m.parts)
+        if (p.name == m.rotors.front().hubPart) p.mass.Izz = 60;
+    rotorsim::Simulation sim(m, rotorsim::SimulationOptions{});
+    ASSERT_GE(sim.getWarnings().size(), 2u);
+    EXPECT_NE(sim.getWarnings().front().find("hub's own inertia"), std::string::npos);
+    rotorsim::SimulationOptions fine;
+    fine.dt = 2e-5;
+    rotorsim::Simulation sim2(m, fine);
+    EXPECT_TRUE(sim2.getWarnings().empty());
+}
 
 // The shaft torque breakdown sums the same generalized forces per element.
 TEST(PowerBalance, ShaftTorqueBreakdownCoversDrive) {

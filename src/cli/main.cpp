@@ -164,6 +164,7 @@ int main(int argc, char** argv) {
         if (run->parsed()) {
             opts.csvPath = out.empty() ? desc.name + ".csv" : out;
             rotorsim::Simulation sim(desc, opts);
+            for (const auto& w : sim.getWarnings()) std::cerr << "rotorsim: warning: " << w << "\n";
             const double T = duration >= 0 ? duration : desc.settings.duration;
             try {
                 sim.advanceTo(T);
@@ -180,6 +181,7 @@ int main(int argc, char** argv) {
         }
         // bench
         rotorsim::Simulation sim(desc, opts);
+        for (const auto& w : sim.getWarnings()) std::cerr << "rotorsim: warning: " << w << "\n";
         const double T = duration > 0 ? duration : 2.0;
         sim.advanceTo(std::min(0.05, T / 10)); // warm-up
         const double t0 = sim.getTime();

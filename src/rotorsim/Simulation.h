@@ -109,6 +109,10 @@ public:
     /// Kinetic energy of the multibody system [J].
     double calcKineticEnergy() const;
 
+    /// Warnings found when the simulation was built (e.g. a drive-train or
+    /// damper coupling too fast for the fixed step), one sentence each.
+    const std::vector<std::string>& getWarnings() const;
+
     const ModelDesc& getModel() const;
     /// Flush the CSV file.
     void flush();

@@ -204,6 +204,7 @@ Assembly::Assembly(const ModelDesc& model, bool merge) : m_model(model), matter(
                 throw ModelError(rd.sourceFile, rd.sourceLine, "drive", "geared drive names unknown rotor '" + rd.drive.gearedTo + "'");
             const double J = calcInertiaOutboard(hubIdx);
             const double w = 2.5 * std::max(rd.speed, 1.0); // shaft mode above the rotor speed
+            rt.shaftJ = J;
             rt.shaftK = rd.drive.shaftStiffness > 0 ? rd.drive.shaftStiffness : J * w * w;
             rt.shaftC = rd.drive.shaftDamping >= 0 ? rd.drive.shaftDamping : 2 * 0.5 * std::sqrt(rt.shaftK * J);
             rt.psiDriven0 = m_model.parts[hubIdx].joint.initialAngle;

@@ -63,6 +63,7 @@ struct RotorRuntime {
     // geared drive: driving rotor, shaft stiffness / damping, initial angles (no preload)
     int gearedTo = -1;
     double shaftK = 0, shaftC = 0, psiDriver0 = 0, psiDriven0 = 0;
+    double shaftJ = 0; ///< driven side's inertia about the shaft [kg m^2]
     mutable double lastDriveTorque = 0;
 };
 
@@ -139,6 +140,11 @@ void addGroundContacts(Assembly& a);
 void addAirframeAerodynamics(Assembly& a);
 void addEngines(Assembly& a);
 void addFlightControls(Assembly& a);
+/// Swashplate controls of a rotor at a state: from the flight-control
+/// actuator states when the flight controls drive this rotor, else the
+/// rotor's set controls. Force adapters read this, never a value cached by
+/// another stage's realization.
+SwashplateControls calcControlsAt(const Assembly& a, const RotorRuntime& r, const SimTK::State& s);
 void initFlightControls(const Assembly& a, SimTK::State& s);
 systems::FcsInputs calcFcsInputs(const Assembly& a, const SimTK::State& s);
 /// Force and moment of one airframe surface at a state, in ground (force at its point).

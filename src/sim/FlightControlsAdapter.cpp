@@ -78,6 +78,17 @@ void addFlightControls(Assembly& a) {
     a.fcsSubsystem = sub.getMySubsystemIndex();
 }
 
+SwashplateControls calcControlsAt(const Assembly& a, const RotorRuntime& r, const State& s) {
+    if (!a.fcs) return r.controls;
+    const int k = static_cast<int>(&r - a.rotors.data());
+    if (k != a.fcs->rotor && k != a.fcs->tailRotor) return r.controls;
+    const Vector& z = s.getZ(a.fcsSubsystem);
+    SwashplateControls c = r.controls;
+    if (k == a.fcs->rotor) c = {z[0], z[1], z[2]};
+    else c.theta0 = z[3];
+    return c;
+}
+
 void initFlightControls(const Assembly& a, State& s) {
     if (!a.fcs) return;
     systems::FcsInputs in = a.fcs->pilot; // at rest: no rates

@@ -130,12 +130,13 @@ public:
             if (r.linkStiffness.empty()) continue;
             const auto& matter = m_a->matter;
             const double psiHub = r.hub.getQ(matter, s), rate = r.hub.getU(matter, s);
+            const SwashplateControls ctl = calcControlsAt(*m_a, r, s);
             double hubTorque = 0;
             for (size_t k = 0; k < r.feathering.size(); ++k) {
                 const auto& f = r.feathering[k];
                 if (!f.mobod.isValid() || r.linkStiffness[k] <= 0) continue;
                 double th, dth;
-                calcSwashplatePitch(r.controls, psiHub + r.azimuthOffset[k], th, dth);
+                calcSwashplatePitch(ctl, psiHub + r.azimuthOffset[k], th, dth);
                 const double e = f.getQ(matter, s) - th, edot = f.getU(matter, s) - dth * rate;
                 const double load = r.linkStiffness[k] * e + r.linkDamping[k] * edot;
                 f.applyTorque(matter, s, -load, mobilityForces);
@@ -149,10 +150,11 @@ public:
         for (const auto& r : m_a->rotors) {
             if (r.linkStiffness.empty()) continue;
             const double psiHub = r.hub.getQ(m_a->matter, s);
+            const SwashplateControls ctl = calcControlsAt(*m_a, r, s);
             for (size_t k = 0; k < r.feathering.size(); ++k) {
                 if (!r.feathering[k].mobod.isValid() || r.linkStiffness[k] <= 0) continue;
                 double th, dth;
-                calcSwashplatePitch(r.controls, psiHub + r.azimuthOffset[k], th, dth);
+                calcSwashplatePitch(ctl, psiHub + r.azimuthOffset[k], th, dth);
                 const double e = r.feathering[k].getQ(m_a->matter, s) - th;
                 pe += 0.5 * r.linkStiffness[k] * e * e;
             }

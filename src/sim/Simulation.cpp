@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <functional>
 #include <map>
@@ -41,6 +42,80 @@ std::string segmentChannel(const PartDesc& p) {
 }
 } // namespace
 
+// Explicit fixed-step integration follows a first-order coupling of rate
+// lambda [1/s] only while lambda dt stays small. The fastest couplings in a
+// rotor are the ones acting on the bare hub (its own inertia, small next to
+// the blades'): an engaged freewheel, a geared shaft's damper, lag dampers.
+// Rates per hub, conservatively with the hub's own inertia alone:
+//   freewheel  sum_k c_k (1/J_turbine,k + G^2/J_hub)
+//   geared     C (1/J_driven + G^2/J_driver hub)  (on the driven rotor)
+//   lag damper sum_blades (c + arm^2 max dF/dv) / J_hub
+// Limit 1.5: measured with the work-energy balance (tests/test_power_balance.cpp):
+// UH-60A, J_hub 60 kg m^2, dt 1 ms: lag dampers (lambda dt 2.2) and shaft
+// (1.9) break the balance by 10 % and more; lambda dt 1.1 (lag dampers,
+// 0.5 ms) and 0.66 (J_hub 600 kg m^2, freewheel 30 N m s/rad) keep it.
+constexpr double kMaxCouplingRateTimesStep = 1.5;
+
+double hubAxisInertia(const ModelDesc& m, const std::string& hubPart) {
+    const PartDesc* p = m.findPart(hubPart);
+    const auto& a = p->joint.axis;
+    const auto& I = p->mass;
+    return a.x * a.x * I.Ixx + a.y * a.y * I.Iyy + a.z * a.z * I.Izz +
+           2 * (a.x * a.y * I.Ixy + a.x * a.z * I.Ixz + a.y * a.z * I.Iyz);
+}
+
+double maxSlope(const Table1& t) {
+    double s = 0;
+    for (size_t i = 1; i < t.x.size(); ++i)
+        if (t.x[i] > t.x[i - 1]) s = std::max(s, std::fabs((t.y[i] - t.y[i - 1]) / (t.x[i] - t.x[i - 1])));
+    return s;
+}
+
+std::vector<std::string> checkStepAgainstHubCouplings(const Assembly& a, double dt) {
+    std::vector<std::string> out;
+    const ModelDesc& m = a.getModel();
+    auto check = [&](const std::string& rotor, const std::string& what, double rate, double J) {
+        if (rate * dt <= kMaxCouplingRateTimesStep) return;
+        char buf[512];
+        std::snprintf(buf, sizeof buf,
+                      "rotor '%s': %s couple to the hub's own inertia (%.4g kg m^2) at a rate of %.3g 1/s; with dt = %.3g s "
+                      "(rate x dt = %.2f > %.1f) the fixed step cannot follow it and energy is not conserved: "
+                      "give the hub its drive-train inertia or use dt <= %.2g s",
+                      rotor.c_str(), what.c_str(), J, rate, dt, rate * dt, kMaxCouplingRateTimesStep,
+                      kMaxCouplingRateTimesStep / rate);
+        out.push_back(buf);
+    };
+    for (const auto& r : a.rotors) {
+        const auto& d = r.desc;
+        const PartDesc* hub = m.findPart(d.hubPart);
+        if (!hub || hub->joint.type != JointType::Pin || d.drive.mode == DriveMode::PrescribedSpeed) continue;
+        const double J = std::max(hubAxisInertia(m, d.hubPart), 1e-9);
+        if (d.drive.mode == DriveMode::Engines) {
+            const double G = d.engines.gearRatio;
+            double rate = 0, turb = 0;
+            for (const auto& e : d.engines.engines) {
+                rate += e.clutchDamping * G * G / J;
+                turb = std::max(turb, e.clutchDamping / std::max(e.turbineInertia, 1e-9));
+            }
+            check(d.name, "the engine freewheels (clutch damping)", rate + turb, J);
+        }
+        if (d.drive.mode == DriveMode::Geared && r.gearedTo >= 0) {
+            const auto& drv = a.rotors[r.gearedTo];
+            const double Jd = std::max(hubAxisInertia(m, drv.desc.hubPart), 1e-9);
+            const double G = d.drive.gearRatio;
+            check(d.name, "the geared shaft's damping and stiffness", r.shaftC * (1 / std::max(r.shaftJ, 1e-9) + G * G / Jd), Jd);
+        }
+        double lag = 0;
+        for (const auto& p : m.parts) {
+            if (p.rotor != d.name || p.role != HingeRole::Lag || p.joint.type != JointType::Pin) continue;
+            const auto& sp = p.joint.spring;
+            lag += sp.damping + sp.damperArm * sp.damperArm * maxSlope(sp.damperForceVsRate);
+        }
+        check(d.name, "the lag dampers", lag / J, J);
+    }
+    return out;
+}
+
 struct Simulation::Impl {
     Impl(const ModelDesc& model, bool merge) : asmb(model, merge) {}
     Assembly asmb;
@@ -56,6 +131,7 @@ struct Simulation::Impl {
     std::vector<MassChange> pending;
     std::unique_ptr<aero::DrydenTurbulence> turbulence;
     MobilizedBodyIndex rootBody;
+    std::vector<std::string> warnings;
 
     // the gust for the coming step, in ground axes: u along the horizontal flight path
     void advanceTurbulence() {
@@ -328,6 +404,7 @@ Simulation::Simulation(const ModelDesc& model, const SimulationOptions& opts) : 
     for (const auto& r : model.rotors) needs.motions = needs.motions || r.drive.mode == DriveMode::PrescribedSpeed;
     im.stepper = makeStepper(kind, im.asmb.system, needs);
     im.stepper->initialize(im.asmb.makeInitialState());
+    im.warnings = checkStepAgainstHubCouplings(im.asmb, im.dt);
     im.pending = model.massChanges;
     if (model.atmosphere.turbulence) {
         const auto& a = model.atmosphere;
@@ -592,6 +669,8 @@ Vec3 Simulation::calcLinearMomentum() const {
     const SpatialVec h = m_impl->asmb.matter.calcSystemCentralMomentum(m_impl->kinematics());
     return Vec3{h[1][0], h[1][1], h[1][2]};
 }
+
+const std::vector<std::string>& Simulation::getWarnings() const { return m_impl->warnings; }
 
 const ModelDesc& Simulation::getModel() const { return m_impl->asmb.getModel(); }
 void Simulation::flush() { m_impl->recorder.flush(); }
