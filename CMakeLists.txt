@@ -38,6 +38,7 @@ target_link_libraries(rotorsim_aero PUBLIC Eigen3::Eigen)
 add_library(rotorsim_model OBJECT
   src/model/Units.cpp
   src/model/XmlReader.cpp
+  src/model/XmlAeroReader.cpp
   src/model/RotorExpansion.cpp
   src/model/ModelCheck.cpp
   src/model/Table.cpp

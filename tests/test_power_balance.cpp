@@ -72,7 +72,8 @@ TEST(PowerBalance, WarnsWhenHubCouplingsOutrunTheStep) {
     EXPECT_TRUE(sim2.getWarnings().empty());
 }
 
-// The shaft torque breakdown sums the same generalized forces per element.
+// Smoke test of the shaft-torque breakdown API (regression-grade: no outside
+// oracle): one entry per force element, non-zero on a driven rotor, unknown rotor rejected.
 TEST(PowerBalance, ShaftTorqueBreakdownCoversDrive) {
     rotorsim::ModelDesc m = rotorsim::loadModel(rt::sourcePath("models/teeter2.xml"));
     rotorsim::Simulation sim(m, rotorsim::SimulationOptions{});

@@ -1,4 +1,4 @@
-// Model file reader: XML -> ModelDesc. Every element is read through Elem,
+// Model file reader: XML -> ModelDesc. Every element is read through Elem (XmlElem.h),
 // which checks presence, numbers and units, and rejects any attribute or
 // child it was not asked for. The element vocabulary is documented in
 // docs/model-format.md; keep the two in step.
@@ -6,6 +6,7 @@
 #include "model/RotorSpec.h"
 #include "model/Table.h"
 #include "model/Units.h"
+#include "model/XmlElem.h"
 #include "rotorsim/Error.h"
 #include "rotorsim/Model.h"
 
@@ -23,216 +24,9 @@
 #include <sstream>
 
 namespace rotorsim {
-namespace {
 
-using tinyxml2::XMLElement;
-namespace fs = std::filesystem;
-
-struct Ctx {
-    std::string file;    // for messages
-    std::string baseDir; // tables are relative to the model file
-};
-
-class Elem {
-public:
-    Elem(const XMLElement* e, const Ctx& ctx) : m_e(e), m_ctx(&ctx) {}
-    std::string name() const { return m_e->Name(); }
-    int line() const { return m_e->GetLineNum(); }
-    const Ctx& ctx() const { return *m_ctx; }
-
-    [[noreturn]] void fail(const std::string& msg) const {
-        throw ModelError(m_ctx->file, line(), name(), msg);
-    }
-
-    std::optional<std::string> optAttr(const char* n) {
-        m_usedAttrs.insert(n);
-        const char* v = m_e->Attribute(n);
-        if (!v) return std::nullopt;
-        return std::string(v);
-    }
-    std::string attr(const char* n) {
-        auto v = optAttr(n);
-        if (!v) fail(std::string("missing required attribute '") + n + "'");
-        return *v;
-    }
-    int intAttr(const char* n, std::optional<int> def) {
-        auto v = optAttr(n);
-        if (!v) {
-            if (!def) fail(std::string("missing required attribute '") + n + "' (an integer)");
-            return *def;
-        }
-        char* end = nullptr;
-        long x = std::strtol(v->c_str(), &end, 10);
-        if (v->empty() || *end != '\0')
-            fail(std::string("attribute '") + n + "' = '" + *v + "' is not an integer");
-        return static_cast<int>(x);
-    }
-    bool boolAttr(const char* n, bool def) {
-        auto v = optAttr(n);
-        if (!v) return def;
-        if (*v == "true" || *v == "1" || *v == "on") return true;
-        if (*v == "false" || *v == "0" || *v == "off") return false;
-        fail(std::string("attribute '") + n + "' = '" + *v + "': expected true or false");
-    }
-    std::string choice(const char* n, const std::vector<std::string>& allowed,
-                       std::optional<std::string> def) {
-        auto v = optAttr(n);
-        if (!v) {
-            if (!def) fail(std::string("missing required attribute '") + n + "' (one of " + join(allowed) + ")");
-            return *def;
-        }
-        for (auto& a : allowed)
-            if (a == *v) return *v;
-        fail(std::string("attribute '") + n + "' = '" + *v + "': expected one of " + join(allowed));
-    }
-
-    std::vector<Elem> children(const char* n) {
-        m_usedChildren.insert(n);
-        std::vector<Elem> out;
-        for (auto* c = m_e->FirstChildElement(n); c; c = c->NextSiblingElement(n))
-            out.emplace_back(c, *m_ctx);
-        return out;
-    }
-    std::optional<Elem> child(const char* n) {
-        auto all = children(n);
-        if (all.empty()) return std::nullopt;
-        if (all.size() > 1)
-            all[1].fail(std::string("duplicate <") + n + "> inside <" + name() + ">");
-        return all.front();
-    }
-    Elem requireChild(const char* n, const std::string& what) {
-        auto c = child(n);
-        if (!c) fail(std::string("missing required child <") + n + "> (" + what + ")");
-        return *c;
-    }
-
-    /// Numbers of a quantity element <x value="..." unit="..."/>, converted to SI.
-    std::vector<double> values(const units::Dim& dim, size_t count) {
-        std::string text = attr("value");
-        auto unit = optAttr("unit");
-        double scale = 1;
-        if (unit) {
-            units::Parsed p;
-            std::string why;
-            if (!units::parseUnit(*unit, p, why)) fail("bad unit: " + why + "; expected " + units::describe(dim));
-            if (p.dim != dim)
-                fail("unit '" + *unit + "' is " + units::describe(p.dim) + ", expected " + units::describe(dim));
-            scale = p.scale;
-        }
-        for (char& c : text)
-            if (c == ',') c = ' ';
-        std::istringstream ss(text);
-        std::vector<double> out;
-        std::string tok;
-        while (ss >> tok) {
-            char* end = nullptr;
-            double v = std::strtod(tok.c_str(), &end);
-            if (*end != '\0' || !std::isfinite(v)) fail("value '" + tok + "' is not a finite number");
-            out.push_back(v * scale);
-        }
-        if (count != 0 && out.size() != count)
-            fail("expected " + std::to_string(count) + " number(s) in value, got " + std::to_string(out.size()));
-        finish();
-        return out;
-    }
-
-    /// A scalar quantity child; nullopt default means required.
-    double quantity(const char* n, const units::Dim& dim, std::optional<double> def,
-                    const std::string& what = "") {
-        auto c = child(n);
-        if (!c) {
-            if (!def)
-                fail(std::string("missing required <") + n + "> (" +
-                     (what.empty() ? units::describe(dim) : what) + ")");
-            return *def;
-        }
-        return c->values(dim, 1)[0];
-    }
-    std::optional<double> optQuantity(const char* n, const units::Dim& dim) {
-        auto c = child(n);
-        if (!c) return std::nullopt;
-        return c->values(dim, 1)[0];
-    }
-    Vec3 vec3(const char* n, const units::Dim& dim, std::optional<Vec3> def) {
-        auto c = child(n);
-        if (!c) {
-            if (!def) fail(std::string("missing required <") + n + "> (three numbers, " + units::describe(dim) + ")");
-            return *def;
-        }
-        auto v = c->values(dim, 3);
-        return Vec3{v[0], v[1], v[2]};
-    }
-
-    /// Reject anything not consumed.
-    void finish() const {
-        for (auto* a = m_e->FirstAttribute(); a; a = a->Next())
-            if (!m_usedAttrs.count(a->Name()))
-                fail(std::string("unknown attribute '") + a->Name() + "'" + expected(m_usedAttrs, "attributes"));
-        for (auto* c = m_e->FirstChildElement(); c; c = c->NextSiblingElement())
-            if (!m_usedChildren.count(c->Name()))
-                throw ModelError(m_ctx->file, c->GetLineNum(), c->Name(),
-                                 std::string("unknown element inside <") + name() + ">" +
-                                     expected(m_usedChildren, "elements"));
-        if (m_e->GetText() && std::string(m_e->GetText()).find_first_not_of(" \t\r\n") != std::string::npos)
-            fail("unexpected text content");
-    }
-
-    std::string resolvePath(const std::string& p) const {
-        fs::path path(p);
-        if (path.is_relative()) path = fs::path(m_ctx->baseDir) / path;
-        return path.string();
-    }
-
-private:
-    static std::string join(const std::vector<std::string>& v) {
-        std::string s;
-        for (size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + v[i];
-        return s;
-    }
-    static std::string expected(const std::set<std::string>& used, const char* what) {
-        if (used.empty()) return std::string("; this element takes no ") + what;
-        std::string s = std::string("; expected one of: ");
-        bool first = true;
-        for (auto& u : used) { s += (first ? "" : ", ") + u; first = false; }
-        return s;
-    }
-
-    const XMLElement* m_e;
-    const Ctx* m_ctx;
-    std::set<std::string> m_usedAttrs, m_usedChildren;
-};
-
+namespace xml {
 using namespace units;
-
-MassProperties readMass(Elem& e, bool massRequired) {
-    MassProperties m;
-    auto massEl = e.child("mass");
-    if (!massEl) {
-        if (massRequired) e.fail("missing required <mass> (a mass (kg, lb, slug))");
-        return m;
-    }
-    m.mass = massEl->values(kMass, 1)[0];
-    if (m.mass < 0) massEl->fail("negative mass " + std::to_string(m.mass) + " kg; expected a mass >= 0");
-    m.com = e.vec3("com", kLength, Vec3{});
-    auto in = e.child("inertia");
-    if (in) {
-        auto v = in->values(kInertia, 0);
-        if (v.size() != 3 && v.size() != 6)
-            in->fail("expected 3 (Ixx Iyy Izz) or 6 (Ixx Iyy Izz Ixy Ixz Iyz) numbers in value");
-        m.Ixx = v[0]; m.Iyy = v[1]; m.Izz = v[2];
-        if (v.size() == 6) { m.Ixy = v[3]; m.Ixz = v[4]; m.Iyz = v[5]; }
-        double ev[3];
-        principalMoments(m, ev);
-        const double tol = 1e-9 * std::max({std::fabs(ev[0]), std::fabs(ev[2]), 1e-12});
-        if (ev[0] < -tol)
-            in->fail("inertia is not positive semi-definite (principal moment " + std::to_string(ev[0]) + " kg*m^2)");
-        if (ev[0] + ev[1] < ev[2] - tol)
-            in->fail("non-physical inertia: principal moments " + std::to_string(ev[0]) + ", " + std::to_string(ev[1]) + ", " +
-                     std::to_string(ev[2]) + " kg*m^2 violate the triangle inequality (each <= sum of the other two)");
-        if (m.mass == 0 && ev[2] > 0) in->fail("a part with zero mass cannot have inertia");
-    }
-    return m;
-}
 
 Table1 readTable(Elem& e, const Dim& xDim, const Dim& yDim) {
     const std::string file = e.attr("file");
@@ -274,6 +68,48 @@ Table1 readTable(Elem& e, const Dim& xDim, const Dim& yDim) {
     if (t.x.size() < 2) e.fail("table '" + file + "' needs at least two rows");
     return t;
 }
+} // namespace xml
+
+namespace {
+
+using tinyxml2::XMLElement;
+namespace fs = std::filesystem;
+
+using xml::Ctx;
+using xml::Elem;
+
+using namespace units;
+
+MassProperties readMass(Elem& e, bool massRequired) {
+    MassProperties m;
+    auto massEl = e.child("mass");
+    if (!massEl) {
+        if (massRequired) e.fail("missing required <mass> (a mass (kg, lb, slug))");
+        return m;
+    }
+    m.mass = massEl->values(kMass, 1)[0];
+    if (m.mass < 0) massEl->fail("negative mass " + std::to_string(m.mass) + " kg; expected a mass >= 0");
+    m.com = e.vec3("com", kLength, Vec3{});
+    auto in = e.child("inertia");
+    if (in) {
+        auto v = in->values(kInertia, 0);
+        if (v.size() != 3 && v.size() != 6)
+            in->fail("expected 3 (Ixx Iyy Izz) or 6 (Ixx Iyy Izz Ixy Ixz Iyz) numbers in value");
+        m.Ixx = v[0]; m.Iyy = v[1]; m.Izz = v[2];
+        if (v.size() == 6) { m.Ixy = v[3]; m.Ixz = v[4]; m.Iyz = v[5]; }
+        double ev[3];
+        principalMoments(m, ev);
+        const double tol = 1e-9 * std::max({std::fabs(ev[0]), std::fabs(ev[2]), 1e-12});
+        if (ev[0] < -tol)
+            in->fail("inertia is not positive semi-definite (principal moment " + std::to_string(ev[0]) + " kg*m^2)");
+        if (ev[0] + ev[1] < ev[2] - tol)
+            in->fail("non-physical inertia: principal moments " + std::to_string(ev[0]) + ", " + std::to_string(ev[1]) + ", " +
+                     std::to_string(ev[2]) + " kg*m^2 violate the triangle inequality (each <= sum of the other two)");
+        if (m.mass == 0 && ev[2] > 0) in->fail("a part with zero mass cannot have inertia");
+    }
+    return m;
+}
+
 
 void readSpring(Elem& e, HingeSpring& s) {
     s.stiffness = e.quantity("stiffness", kRotStiffness, 0.0);
@@ -405,174 +241,6 @@ void readSwashplate(Elem& e, FeatheringMode& mode, double& k, double& c) {
     e.finish();
 }
 
-// Airfoil table CSV: rows alpha, Mach, cl, cd, cm on a rectangular grid.
-AirfoilDesc readAirfoilTable(Elem& e, const std::string& name) {
-    const std::string file = e.attr("file");
-    double sa = 1;
-    if (auto u = e.optAttr("alpha_unit")) {
-        Parsed p;
-        std::string why;
-        if (!parseUnit(*u, p, why)) e.fail("bad unit in 'alpha_unit': " + why);
-        if (p.dim != kAngle) e.fail("alpha_unit '" + *u + "' is " + describe(p.dim) + ", expected an angle");
-        sa = p.scale;
-    }
-    auto rows = readCsv(e.resolvePath(file), e.ctx().file, e.line(), e.name());
-    AirfoilDesc a;
-    a.name = name;
-    a.table = true;
-    std::map<double, std::map<double, std::array<double, 3>>> grid; // mach -> alpha -> coefficients
-    for (auto& r : rows) {
-        if (r.size() < 5) e.fail("airfoil table '" + file + "' needs 5 columns: alpha, Mach, cl, cd, cm");
-        for (int k = 0; k < 5; ++k)
-            if (!std::isfinite(r[k])) e.fail("airfoil table '" + file + "' has an empty cell");
-        grid[r[1]][r[0] * sa] = {r[2], r[3], r[4]};
-    }
-    const auto& first = grid.begin()->second;
-    for (auto& [m, col] : grid) {
-        if (col.size() != first.size())
-            e.fail("airfoil table '" + file + "': Mach " + std::to_string(m) + " has " + std::to_string(col.size()) +
-                   " angles, Mach " + std::to_string(grid.begin()->first) + " has " + std::to_string(first.size()) +
-                   " (the grid must be rectangular)");
-        a.mach.push_back(m);
-        std::vector<double> cl, cd, cm;
-        auto it = first.begin();
-        for (auto& [al, c] : col) {
-            if (std::fabs(al - it->first) > 1e-12) e.fail("airfoil table '" + file + "': the angles differ between Mach columns");
-            ++it;
-            cl.push_back(c[0]);
-            cd.push_back(c[1]);
-            cm.push_back(c[2]);
-        }
-        a.cl.push_back(cl);
-        a.cd.push_back(cd);
-        a.cm.push_back(cm);
-    }
-    for (auto& [al, c] : first) a.alpha.push_back(al);
-    constexpr double kPi = 3.14159265358979323846;
-    if (a.alpha.front() > -kPi + 1e-9 || a.alpha.back() < kPi - 1e-9)
-        e.fail("airfoil table '" + file + "' must span alpha -180..180 deg (it is wrapped around)");
-    return a;
-}
-
-Table1 readRadialTable(Elem& e, const Dim& yDim) {
-    // x is r/R (dimensionless)
-    Table1 t = readTable(e, kDimless, yDim);
-    if (t.x.front() > 1e-9 || t.x.back() < 1 - 1e-9) e.fail("radial table must cover r/R = 0 .. 1");
-    return t;
-}
-
-void readAero(Elem& e, RotorAeroDesc& a) {
-    a.enabled = true;
-    for (auto& af : e.children("airfoil")) {
-        const std::string name = af.attr("name");
-        const std::string form = af.choice("form", {"table", "equation"}, std::string("table"));
-        AirfoilDesc d;
-        if (form == "table") {
-            d = readAirfoilTable(af, name);
-        } else {
-            d.name = name;
-            d.table = false;
-            d.liftSlope = af.quantity("lift_slope", kPerAngle, std::nullopt, "lift-curve slope, 1/rad");
-            d.alphaZeroLift = af.quantity("alpha_zero_lift", kAngle, 0.0);
-            d.clMax = af.quantity("cl_max", kDimless, 1e9);
-            d.cd0 = af.quantity("cd0", kDimless, std::nullopt, "profile drag at zero lift");
-            d.cd1 = af.quantity("cd1", kPerAngle, 0.0);
-            d.cd2 = af.quantity("cd2", kPerAngle2, 0.0);
-            d.cm0 = af.quantity("cm0", kDimless, 0.0);
-            d.flatPlateCd = af.quantity("flat_plate_cd", kDimless, 2.0);
-            if (d.clMax <= 0) af.fail("cl_max must be positive");
-        }
-        for (auto& other : a.airfoils)
-            if (other.name == name) af.fail("duplicate airfoil name '" + name + "'");
-        af.finish();
-        a.airfoils.push_back(d);
-    }
-    if (a.airfoils.empty()) e.fail("missing <airfoil>: at least one airfoil (form table or equation) is needed");
-    for (auto& sp : e.children("span")) {
-        RotorAeroDesc::Span s;
-        s.airfoil = sp.attr("airfoil");
-        bool known = false;
-        for (auto& af : a.airfoils) known = known || af.name == s.airfoil;
-        if (!known) sp.fail("unknown airfoil '" + s.airfoil + "'");
-        s.from = sp.quantity("from", kDimless, std::nullopt, "r/R where this airfoil starts");
-        s.to = sp.quantity("to", kDimless, std::nullopt, "r/R where it ends");
-        if (!(s.from >= 0 && s.to <= 1 + 1e-12 && s.from < s.to)) sp.fail("need 0 <= from < to <= 1 (fractions of R)");
-        sp.finish();
-        a.spans.push_back(s);
-    }
-    if (a.spans.empty()) {
-        if (a.airfoils.size() > 1) e.fail("several airfoils need <span from to airfoil> elements saying where each goes");
-        a.spans.push_back({0, 1, a.airfoils.front().name});
-    }
-    auto chord = e.child("chord");
-    auto chordT = e.child("chord_table");
-    if (chord && chordT) e.fail("give <chord> or <chord_table>, not both");
-    if (chord) {
-        const double c = chord->values(kLength, 1)[0];
-        if (c <= 0) chord->fail("chord must be positive");
-        a.chord = Table1{{0, 1}, {c, c}};
-    } else if (chordT) {
-        a.chord = readRadialTable(*chordT, kLength);
-        chordT->finish();
-    } else {
-        e.fail("missing required <chord> (a length) or <chord_table>");
-    }
-    auto tw = e.child("twist");
-    auto twT = e.child("twist_table");
-    if (tw && twT) e.fail("give <twist> (linear, theta_tw r/R) or <twist_table>, not both");
-    if (twT) {
-        a.twist = readRadialTable(*twT, kAngle);
-        twT->finish();
-    } else {
-        const double t = tw ? tw->values(kAngle, 1)[0] : 0.0;
-        a.twist = Table1{{0, 1}, {0, t}};
-    }
-    a.rootCutout = e.quantity("root_cutout", kDimless, 0.0);
-    if (a.rootCutout < 0 || a.rootCutout >= 1) e.fail("root_cutout is a fraction of R in [0, 1)");
-    if (auto st = e.child("stations")) {
-        a.stations = st->intAttr("count", std::nullopt);
-        if (a.stations < 1 || a.stations > 200) st->fail("count must be 1..200");
-        a.distribution = st->choice("distribution", {"uniform", "equal_annulus"}, std::string("uniform")) == "uniform"
-                             ? StationDistribution::Uniform : StationDistribution::EqualAnnulus;
-        a.tipWidth = st->quantity("tip_width", kDimless, 0.05);
-        if (a.distribution == StationDistribution::EqualAnnulus &&
-            (a.tipWidth <= 0 || a.tipWidth >= 1 - a.rootCutout || a.stations < 2))
-            st->fail("equal_annulus needs count >= 2 and 0 < tip_width < 1 - root_cutout (fractions of R)");
-        st->finish();
-    }
-    if (auto tl = e.child("tip_loss")) {
-        const std::string m = tl->choice("model", {"none", "factor", "prandtl"}, std::nullopt);
-        a.tipLoss = m == "none" ? TipLossModel::None : m == "factor" ? TipLossModel::Factor : TipLossModel::Prandtl;
-        a.tipLossFactor = tl->quantity("factor", kDimless, a.tipLoss == TipLossModel::Factor ? std::nullopt : std::optional<double>(0.97),
-                                       "B: no lift outboard of B R");
-        if (a.tipLossFactor <= 0 || a.tipLossFactor > 1) tl->fail("factor must be in (0, 1]");
-        tl->finish();
-    }
-    if (auto in = e.child("inflow")) {
-        const std::string m = in->choice("model", {"none", "uniform", "mangler_squire", "pitt_peters", "annulus"}, std::nullopt);
-        a.inflow = m == "none" ? InflowModel::None : m == "uniform" ? InflowModel::Uniform
-                 : m == "mangler_squire" ? InflowModel::ManglerSquire : m == "pitt_peters" ? InflowModel::PittPeters
-                 : InflowModel::Annulus;
-        a.manglerSquireTerms = in->intAttr("terms", 4);
-        if (a.manglerSquireTerms < 0 || a.manglerSquireTerms > 40) in->fail("terms must be 0..40");
-        in->finish();
-    }
-    if (auto ge = e.child("ground_effect")) {
-        ge->choice("model", {"cheeseman_bennett"}, std::nullopt);
-        a.groundEffect = true;
-        a.groundEffectLimit = ge->quantity("limit", kDimless, 0.5);
-        if (a.groundEffectLimit <= 0 || a.groundEffectLimit >= 1) ge->fail("limit of (R/4z)^2 must be in (0, 1)");
-        ge->finish();
-    }
-    // the spans must cover the aerodynamic blade
-    for (double r = a.rootCutout; r <= 1; r += 0.01) {
-        bool covered = false;
-        for (auto& s : a.spans) covered = covered || (r >= s.from - 1e-9 && r <= s.to + 1e-9);
-        if (!covered) e.fail("no <span> covers r/R = " + std::to_string(r));
-    }
-    e.finish();
-}
-
 void readAtmosphere(Elem& e, ModelDesc& m) {
     m.atmosphere.altitude = e.quantity("altitude", kLength, 0.0);
     m.atmosphere.temperatureOffset = e.quantity("temperature_offset", kTemperature, 0.0);
@@ -606,64 +274,6 @@ HingeRole roleFromString(Elem& e, const std::string& s) {
     if (it == m.end())
         e.fail("attribute 'role' = '" + s + "': expected none, flap, lag, pitch, teeter, segment_flap, segment_lag, segment_torsion or shaft");
     return it->second;
-}
-
-AeroBodyDesc readAeroBody(Elem& e) {
-    AeroBodyDesc b;
-    b.sourceLine = e.line();
-    b.name = e.attr("name");
-    b.location = e.vec3("location", kLength, std::nullopt);
-    b.orientation = e.vec3("orientation", kAngle, Vec3{});
-    auto area = e.optQuantity("reference_area", dim(0, 2, 0, 0));
-    auto len = e.optQuantity("reference_length", kLength);
-    b.area = area ? *area : 1.0;
-    b.length = len ? *len : 1.0;
-    if (b.area <= 0 || b.length <= 0) e.fail("reference_area and reference_length must be positive");
-    static const std::vector<std::string> coeffs = {"drag", "side", "lift", "roll", "pitch", "yaw"};
-    for (auto& t : e.children("table")) {
-        AeroBodyDesc::Table tb;
-        const std::string c = t.choice("coefficient", coeffs, std::nullopt);
-        tb.coefficient = static_cast<int>(std::find(coeffs.begin(), coeffs.end(), c) - coeffs.begin());
-        const std::string v = t.choice("variable", {"alpha", "beta", "yaw_angle"}, std::nullopt);
-        tb.beta = v != "alpha";
-        // the value: a coefficient with reference_area/length, or a dimensional "/q" table without
-        const bool moment = tb.coefficient >= 3;
-        const Dim dimensional = moment ? dim(0, 3, 0, 0) : dim(0, 2, 0, 0);
-        Dim yDim = kDimless;
-        if (auto yu = t.optAttr("y_unit")) {
-            Parsed p;
-            std::string why;
-            if (!parseUnit(*yu, p, why)) t.fail("bad unit in 'y_unit': " + why);
-            if (p.dim != kDimless && p.dim != dimensional)
-                t.fail("y_unit '" + *yu + "' is " + describe(p.dim) + ", expected a coefficient (1) or " + describe(dimensional));
-            yDim = p.dim;
-        }
-        if (yDim != kDimless && (area || len))
-            t.fail("a dimensional (\"/q\") table cannot be combined with reference_area / reference_length");
-        Table1 raw = readTable(t, kAngle, yDim);
-        tb.x = raw.x;
-        tb.y = raw.y;
-        if (v == "yaw_angle") { // psi = -beta
-            std::vector<double> x, y;
-            for (size_t i = raw.x.size(); i-- > 0;) { x.push_back(-raw.x[i]); y.push_back(raw.y[i]); }
-            tb.x = x;
-            tb.y = y;
-        }
-        t.finish();
-        b.tables.push_back(tb);
-    }
-    if (auto w = e.child("rotor_wash")) {
-        b.wash.rotor = w->attr("rotor");
-        if (auto t = w->child("downwash_table")) { b.wash.downwashVsSkew = readTable(*t, kAngle, kDimless); t->finish(); }
-        if (auto t = w->child("inplane_table")) { b.wash.inplaneVsSkew = readTable(*t, kAngle, kDimless); t->finish(); }
-        b.wash.inside = w->quantity("inside", kDimless, 1.0);
-        b.wash.front = w->quantity("front", kDimless, 0.0);
-        b.wash.behind = w->quantity("behind", kDimless, 0.0);
-        w->finish();
-    }
-    if (b.tables.empty()) e.fail("missing <table>: an aero_body needs at least one coefficient table");
-    e.finish();
-    return b;
 }
 
 void readPart(Elem& e, const std::string& implicitParent, ModelDesc& model) {

@@ -71,6 +71,12 @@ private:
     const Assembly* m_a;
 };
 
+/// Twist of a geared shaft: G (psi_driver - psi_driver0) - (psi_driven - psi_driven0) [rad].
+double shaftTwist(const Assembly& a, const RotorRuntime& r, const State& s) {
+    const auto& d = a.rotors[r.gearedTo];
+    return r.desc.drive.gearRatio * (d.hub.getQ(a.matter, s) - r.psiDriver0) - (r.hub.getQ(a.matter, s) - r.psiDriven0);
+}
+
 /// Drive torque on each rotor hub: constant, or a proportional governor
 /// torque = base + gain (speed_ref - speed), limited to [0, max].
 class DriveForceImpl : public Force::Custom::Implementation {
@@ -84,7 +90,7 @@ public:
                 // torsional shaft from the driving rotor: tau on this hub, -G tau on the driver
                 const auto& d = m_a->rotors[r.gearedTo];
                 const double G = r.desc.drive.gearRatio;
-                const double e = G * (d.hub.getQ(m_a->matter, s) - r.psiDriver0) - (r.hub.getQ(m_a->matter, s) - r.psiDriven0);
+                const double e = shaftTwist(*m_a, r, s);
                 const double ed = G * d.hub.getU(m_a->matter, s) - r.hub.getU(m_a->matter, s);
                 tau = r.shaftK * e + r.shaftC * ed;
                 d.hub.applyTorque(m_a->matter, s, -G * tau, mobilityForces);
@@ -105,9 +111,7 @@ public:
         double pe = 0;
         for (const auto& r : m_a->rotors) {
             if (r.desc.drive.mode != DriveMode::Geared) continue;
-            const auto& d = m_a->rotors[r.gearedTo];
-            const double e = r.desc.drive.gearRatio * (d.hub.getQ(m_a->matter, s) - r.psiDriver0) -
-                             (r.hub.getQ(m_a->matter, s) - r.psiDriven0);
+            const double e = shaftTwist(*m_a, r, s);
             pe += 0.5 * r.shaftK * e * e;
         }
         return pe;
@@ -116,6 +120,14 @@ public:
 private:
     const Assembly* m_a;
 };
+
+/// Pitch-link stretch of blade k, e = theta - theta_c(psi), and dtheta_c/dpsi.
+double pitchLinkStretch(const Assembly& a, const RotorRuntime& r, const SwashplateControls& ctl, double psiHub,
+                        size_t k, const State& s, double& dthdpsi) {
+    double th;
+    calcSwashplatePitch(ctl, psiHub + r.azimuthOffset[k], th, dthdpsi);
+    return r.feathering[k].getQ(a.matter, s) - th;
+}
 
 /// Pitch links: a spring-damper between the commanded pitch theta_c(psi) and
 /// the blade pitch theta, e = theta - theta_c(psi). Generalized forces from
@@ -135,9 +147,9 @@ public:
             for (size_t k = 0; k < r.feathering.size(); ++k) {
                 const auto& f = r.feathering[k];
                 if (!f.mobod.isValid() || r.linkStiffness[k] <= 0) continue;
-                double th, dth;
-                calcSwashplatePitch(ctl, psiHub + r.azimuthOffset[k], th, dth);
-                const double e = f.getQ(matter, s) - th, edot = f.getU(matter, s) - dth * rate;
+                double dth;
+                const double e = pitchLinkStretch(*m_a, r, ctl, psiHub, k, s, dth);
+                const double edot = f.getU(matter, s) - dth * rate;
                 const double load = r.linkStiffness[k] * e + r.linkDamping[k] * edot;
                 f.applyTorque(matter, s, -load, mobilityForces);
                 hubTorque += load * dth;
@@ -153,9 +165,8 @@ public:
             const SwashplateControls ctl = calcControlsAt(*m_a, r, s);
             for (size_t k = 0; k < r.feathering.size(); ++k) {
                 if (!r.feathering[k].mobod.isValid() || r.linkStiffness[k] <= 0) continue;
-                double th, dth;
-                calcSwashplatePitch(ctl, psiHub + r.azimuthOffset[k], th, dth);
-                const double e = r.feathering[k].getQ(m_a->matter, s) - th;
+                double dth;
+                const double e = pitchLinkStretch(*m_a, r, ctl, psiHub, k, s, dth);
                 pe += 0.5 * r.linkStiffness[k] * e * e;
             }
         }

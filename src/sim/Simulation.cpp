@@ -620,43 +620,42 @@ Vec3 Simulation::calcAngularMomentum() const {
     return Vec3{h[0][0], h[0][1], h[0][2]};
 }
 
-std::vector<double> Simulation::calcShaftTorqueByForce(const std::string& rotor) const {
-    const auto& a = m_impl->asmb;
-    for (const auto& r : a.rotors) {
-        if (r.desc.name != rotor) continue;
-        const State& s = m_impl->state();
-        a.system.realize(s, Stage::Dynamics);
-        const MobilizedBody& mb = a.matter.getMobilizedBody(r.hub.mobod);
-        const int ui = mb.getFirstUIndex(s) + r.hub.qIndex;
-        std::vector<double> out;
-        const int nb = a.matter.getNumBodies();
-        for (int k = 0; k < a.forces.getNumForces(); ++k) {
-            Vector_<SpatialVec> F(nb, SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0)));
-            Vector_<SimTK::Vec3> P(a.matter.getNumParticles(), SimTK::Vec3(0));
-            Vector m(s.getNU(), 0.0), f;
-            a.forces.getForce(ForceIndex(k)).calcForceContribution(s, F, P, m);
-            a.matter.multiplyBySystemJacobianTranspose(s, F, f);
-            out.push_back(r.hub.qSign * (f[ui] + m[ui]));
-        }
-        return out;
-    }
-    throw UsageError("no rotor '" + rotor + "'");
-}
-
-std::vector<double> Simulation::calcPowerByForce() const {
-    const auto& a = m_impl->asmb;
-    const State& s = m_impl->state();
+namespace {
+// Generalized force of each force element at a state (body forces mapped through
+// the system Jacobian, plus mobility forces), in the elements' build order.
+std::vector<Vector> calcGeneralizedForceByElement(const Assembly& a, const State& s) {
     a.system.realize(s, Stage::Dynamics);
     const int nb = a.matter.getNumBodies();
-    std::vector<double> out;
+    std::vector<Vector> out;
     for (int k = 0; k < a.forces.getNumForces(); ++k) {
         Vector_<SpatialVec> F(nb, SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0)));
         Vector_<SimTK::Vec3> P(a.matter.getNumParticles(), SimTK::Vec3(0));
         Vector m(s.getNU(), 0.0), f;
         a.forces.getForce(ForceIndex(k)).calcForceContribution(s, F, P, m);
         a.matter.multiplyBySystemJacobianTranspose(s, F, f);
-        out.push_back(~(f + m) * s.getU());
+        out.push_back(f + m);
     }
+    return out;
+}
+} // namespace
+
+std::vector<double> Simulation::calcShaftTorqueByForce(const std::string& rotor) const {
+    const auto& a = m_impl->asmb;
+    for (const auto& r : a.rotors) {
+        if (r.desc.name != rotor) continue;
+        const State& s = m_impl->state();
+        const int ui = a.matter.getMobilizedBody(r.hub.mobod).getFirstUIndex(s) + r.hub.qIndex;
+        std::vector<double> out;
+        for (const Vector& f : calcGeneralizedForceByElement(a, s)) out.push_back(r.hub.qSign * f[ui]);
+        return out;
+    }
+    throw UsageError("no rotor '" + rotor + "'");
+}
+
+std::vector<double> Simulation::calcPowerByForce() const {
+    const State& s = m_impl->state();
+    std::vector<double> out;
+    for (const Vector& f : calcGeneralizedForceByElement(m_impl->asmb, s)) out.push_back(~f * s.getU());
     return out;
 }
 

@@ -1,0 +1,244 @@
+// Model reader, aerodynamic elements: a rotor's <aerodynamics> (airfoils,
+// spans, chord and twist, stations, tip loss, inflow, ground effect) and the
+// airframe's <aero_body> surfaces. Vocabulary in docs/model-format.md.
+#include "model/XmlElem.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+namespace rotorsim::xml {
+
+using namespace units;
+
+namespace {
+
+// Airfoil table CSV: rows alpha, Mach, cl, cd, cm on a rectangular grid.
+AirfoilDesc readAirfoilTable(Elem& e, const std::string& name) {
+    const std::string file = e.attr("file");
+    double sa = 1;
+    if (auto u = e.optAttr("alpha_unit")) {
+        Parsed p;
+        std::string why;
+        if (!parseUnit(*u, p, why)) e.fail("bad unit in 'alpha_unit': " + why);
+        if (p.dim != kAngle) e.fail("alpha_unit '" + *u + "' is " + describe(p.dim) + ", expected an angle");
+        sa = p.scale;
+    }
+    auto rows = readCsv(e.resolvePath(file), e.ctx().file, e.line(), e.name());
+    AirfoilDesc a;
+    a.name = name;
+    a.table = true;
+    std::map<double, std::map<double, std::array<double, 3>>> grid; // mach -> alpha -> coefficients
+    for (auto& r : rows) {
+        if (r.size() < 5) e.fail("airfoil table '" + file + "' needs 5 columns: alpha, Mach, cl, cd, cm");
+        for (int k = 0; k < 5; ++k)
+            if (!std::isfinite(r[k])) e.fail("airfoil table '" + file + "' has an empty cell");
+        grid[r[1]][r[0] * sa] = {r[2], r[3], r[4]};
+    }
+    const auto& first = grid.begin()->second;
+    for (auto& [m, col] : grid) {
+        if (col.size() != first.size())
+            e.fail("airfoil table '" + file + "': Mach " + std::to_string(m) + " has " + std::to_string(col.size()) +
+                   " angles, Mach " + std::to_string(grid.begin()->first) + " has " + std::to_string(first.size()) +
+                   " (the grid must be rectangular)");
+        a.mach.push_back(m);
+        std::vector<double> cl, cd, cm;
+        auto it = first.begin();
+        for (auto& [al, c] : col) {
+            if (std::fabs(al - it->first) > 1e-12) e.fail("airfoil table '" + file + "': the angles differ between Mach columns");
+            ++it;
+            cl.push_back(c[0]);
+            cd.push_back(c[1]);
+            cm.push_back(c[2]);
+        }
+        a.cl.push_back(cl);
+        a.cd.push_back(cd);
+        a.cm.push_back(cm);
+    }
+    for (auto& [al, c] : first) a.alpha.push_back(al);
+    constexpr double kPi = 3.14159265358979323846;
+    if (a.alpha.front() > -kPi + 1e-9 || a.alpha.back() < kPi - 1e-9)
+        e.fail("airfoil table '" + file + "' must span alpha -180..180 deg (it is wrapped around)");
+    return a;
+}
+
+Table1 readRadialTable(Elem& e, const Dim& yDim) {
+    // x is r/R (dimensionless)
+    Table1 t = readTable(e, kDimless, yDim);
+    if (t.x.front() > 1e-9 || t.x.back() < 1 - 1e-9) e.fail("radial table must cover r/R = 0 .. 1");
+    return t;
+}
+
+} // namespace
+
+void readAero(Elem& e, RotorAeroDesc& a) {
+    a.enabled = true;
+    for (auto& af : e.children("airfoil")) {
+        const std::string name = af.attr("name");
+        const std::string form = af.choice("form", {"table", "equation"}, std::string("table"));
+        AirfoilDesc d;
+        if (form == "table") {
+            d = readAirfoilTable(af, name);
+        } else {
+            d.name = name;
+            d.table = false;
+            d.liftSlope = af.quantity("lift_slope", kPerAngle, std::nullopt, "lift-curve slope, 1/rad");
+            d.alphaZeroLift = af.quantity("alpha_zero_lift", kAngle, 0.0);
+            d.clMax = af.quantity("cl_max", kDimless, 1e9);
+            d.cd0 = af.quantity("cd0", kDimless, std::nullopt, "profile drag at zero lift");
+            d.cd1 = af.quantity("cd1", kPerAngle, 0.0);
+            d.cd2 = af.quantity("cd2", kPerAngle2, 0.0);
+            d.cm0 = af.quantity("cm0", kDimless, 0.0);
+            d.flatPlateCd = af.quantity("flat_plate_cd", kDimless, 2.0);
+            if (d.clMax <= 0) af.fail("cl_max must be positive");
+        }
+        for (auto& other : a.airfoils)
+            if (other.name == name) af.fail("duplicate airfoil name '" + name + "'");
+        af.finish();
+        a.airfoils.push_back(d);
+    }
+    if (a.airfoils.empty()) e.fail("missing <airfoil>: at least one airfoil (form table or equation) is needed");
+    for (auto& sp : e.children("span")) {
+        RotorAeroDesc::Span s;
+        s.airfoil = sp.attr("airfoil");
+        bool known = false;
+        for (auto& af : a.airfoils) known = known || af.name == s.airfoil;
+        if (!known) sp.fail("unknown airfoil '" + s.airfoil + "'");
+        s.from = sp.quantity("from", kDimless, std::nullopt, "r/R where this airfoil starts");
+        s.to = sp.quantity("to", kDimless, std::nullopt, "r/R where it ends");
+        if (!(s.from >= 0 && s.to <= 1 + 1e-12 && s.from < s.to)) sp.fail("need 0 <= from < to <= 1 (fractions of R)");
+        sp.finish();
+        a.spans.push_back(s);
+    }
+    if (a.spans.empty()) {
+        if (a.airfoils.size() > 1) e.fail("several airfoils need <span from to airfoil> elements saying where each goes");
+        a.spans.push_back({0, 1, a.airfoils.front().name});
+    }
+    auto chord = e.child("chord");
+    auto chordT = e.child("chord_table");
+    if (chord && chordT) e.fail("give <chord> or <chord_table>, not both");
+    if (chord) {
+        const double c = chord->values(kLength, 1)[0];
+        if (c <= 0) chord->fail("chord must be positive");
+        a.chord = Table1{{0, 1}, {c, c}};
+    } else if (chordT) {
+        a.chord = readRadialTable(*chordT, kLength);
+        chordT->finish();
+    } else {
+        e.fail("missing required <chord> (a length) or <chord_table>");
+    }
+    auto tw = e.child("twist");
+    auto twT = e.child("twist_table");
+    if (tw && twT) e.fail("give <twist> (linear, theta_tw r/R) or <twist_table>, not both");
+    if (twT) {
+        a.twist = readRadialTable(*twT, kAngle);
+        twT->finish();
+    } else {
+        const double t = tw ? tw->values(kAngle, 1)[0] : 0.0;
+        a.twist = Table1{{0, 1}, {0, t}};
+    }
+    a.rootCutout = e.quantity("root_cutout", kDimless, 0.0);
+    if (a.rootCutout < 0 || a.rootCutout >= 1) e.fail("root_cutout is a fraction of R in [0, 1)");
+    if (auto st = e.child("stations")) {
+        a.stations = st->intAttr("count", std::nullopt);
+        if (a.stations < 1 || a.stations > 200) st->fail("count must be 1..200");
+        a.distribution = st->choice("distribution", {"uniform", "equal_annulus"}, std::string("uniform")) == "uniform"
+                             ? StationDistribution::Uniform : StationDistribution::EqualAnnulus;
+        a.tipWidth = st->quantity("tip_width", kDimless, 0.05);
+        if (a.distribution == StationDistribution::EqualAnnulus &&
+            (a.tipWidth <= 0 || a.tipWidth >= 1 - a.rootCutout || a.stations < 2))
+            st->fail("equal_annulus needs count >= 2 and 0 < tip_width < 1 - root_cutout (fractions of R)");
+        st->finish();
+    }
+    if (auto tl = e.child("tip_loss")) {
+        const std::string m = tl->choice("model", {"none", "factor", "prandtl"}, std::nullopt);
+        a.tipLoss = m == "none" ? TipLossModel::None : m == "factor" ? TipLossModel::Factor : TipLossModel::Prandtl;
+        a.tipLossFactor = tl->quantity("factor", kDimless, a.tipLoss == TipLossModel::Factor ? std::nullopt : std::optional<double>(0.97),
+                                       "B: no lift outboard of B R");
+        if (a.tipLossFactor <= 0 || a.tipLossFactor > 1) tl->fail("factor must be in (0, 1]");
+        tl->finish();
+    }
+    if (auto in = e.child("inflow")) {
+        const std::string m = in->choice("model", {"none", "uniform", "mangler_squire", "pitt_peters", "annulus"}, std::nullopt);
+        a.inflow = m == "none" ? InflowModel::None : m == "uniform" ? InflowModel::Uniform
+                 : m == "mangler_squire" ? InflowModel::ManglerSquire : m == "pitt_peters" ? InflowModel::PittPeters
+                 : InflowModel::Annulus;
+        a.manglerSquireTerms = in->intAttr("terms", 4);
+        if (a.manglerSquireTerms < 0 || a.manglerSquireTerms > 40) in->fail("terms must be 0..40");
+        in->finish();
+    }
+    if (auto ge = e.child("ground_effect")) {
+        ge->choice("model", {"cheeseman_bennett"}, std::nullopt);
+        a.groundEffect = true;
+        a.groundEffectLimit = ge->quantity("limit", kDimless, 0.5);
+        if (a.groundEffectLimit <= 0 || a.groundEffectLimit >= 1) ge->fail("limit of (R/4z)^2 must be in (0, 1)");
+        ge->finish();
+    }
+    // the spans must cover the aerodynamic blade
+    for (double r = a.rootCutout; r <= 1; r += 0.01) {
+        bool covered = false;
+        for (auto& s : a.spans) covered = covered || (r >= s.from - 1e-9 && r <= s.to + 1e-9);
+        if (!covered) e.fail("no <span> covers r/R = " + std::to_string(r));
+    }
+    e.finish();
+}
+
+AeroBodyDesc readAeroBody(Elem& e) {
+    AeroBodyDesc b;
+    b.sourceLine = e.line();
+    b.name = e.attr("name");
+    b.location = e.vec3("location", kLength, std::nullopt);
+    b.orientation = e.vec3("orientation", kAngle, Vec3{});
+    auto area = e.optQuantity("reference_area", dim(0, 2, 0, 0));
+    auto len = e.optQuantity("reference_length", kLength);
+    b.area = area ? *area : 1.0;
+    b.length = len ? *len : 1.0;
+    if (b.area <= 0 || b.length <= 0) e.fail("reference_area and reference_length must be positive");
+    static const std::vector<std::string> coeffs = {"drag", "side", "lift", "roll", "pitch", "yaw"};
+    for (auto& t : e.children("table")) {
+        AeroBodyDesc::Table tb;
+        const std::string c = t.choice("coefficient", coeffs, std::nullopt);
+        tb.coefficient = static_cast<int>(std::find(coeffs.begin(), coeffs.end(), c) - coeffs.begin());
+        const std::string v = t.choice("variable", {"alpha", "beta", "yaw_angle"}, std::nullopt);
+        tb.beta = v != "alpha";
+        // the value: a coefficient with reference_area/length, or a dimensional "/q" table without
+        const bool moment = tb.coefficient >= 3;
+        const Dim dimensional = moment ? dim(0, 3, 0, 0) : dim(0, 2, 0, 0);
+        Dim yDim = kDimless;
+        if (auto yu = t.optAttr("y_unit")) {
+            Parsed p;
+            std::string why;
+            if (!parseUnit(*yu, p, why)) t.fail("bad unit in 'y_unit': " + why);
+            if (p.dim != kDimless && p.dim != dimensional)
+                t.fail("y_unit '" + *yu + "' is " + describe(p.dim) + ", expected a coefficient (1) or " + describe(dimensional));
+            yDim = p.dim;
+        }
+        if (yDim != kDimless && (area || len))
+            t.fail("a dimensional (\"/q\") table cannot be combined with reference_area / reference_length");
+        Table1 raw = readTable(t, kAngle, yDim);
+        tb.x = raw.x;
+        tb.y = raw.y;
+        if (v == "yaw_angle") { // psi = -beta
+            std::vector<double> x, y;
+            for (size_t i = raw.x.size(); i-- > 0;) { x.push_back(-raw.x[i]); y.push_back(raw.y[i]); }
+            tb.x = x;
+            tb.y = y;
+        }
+        t.finish();
+        b.tables.push_back(tb);
+    }
+    if (auto w = e.child("rotor_wash")) {
+        b.wash.rotor = w->attr("rotor");
+        if (auto t = w->child("downwash_table")) { b.wash.downwashVsSkew = readTable(*t, kAngle, kDimless); t->finish(); }
+        if (auto t = w->child("inplane_table")) { b.wash.inplaneVsSkew = readTable(*t, kAngle, kDimless); t->finish(); }
+        b.wash.inside = w->quantity("inside", kDimless, 1.0);
+        b.wash.front = w->quantity("front", kDimless, 0.0);
+        b.wash.behind = w->quantity("behind", kDimless, 0.0);
+        w->finish();
+    }
+    if (b.tables.empty()) e.fail("missing <table>: an aero_body needs at least one coefficient table");
+    e.finish();
+    return b;
+}
+
+} // namespace rotorsim::xml
