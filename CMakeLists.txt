@@ -59,6 +59,7 @@ add_library(rotorsim SHARED
   src/sim/AirframeAero.cpp
   src/sim/Engines.cpp
   src/sim/FlightControlsAdapter.cpp
+  src/scenario/Liftoff.cpp
   $<TARGET_OBJECTS:rotorsim_model>
   $<TARGET_OBJECTS:rotorsim_aero>
 )

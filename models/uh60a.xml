@@ -20,20 +20,28 @@
 
   <part name="fuselage" kind="body" parent="ground">
     <joint type="free"/>
-    <!-- gross mass and inertia at 7258 kg, CR-166309 (DATASHEET 13a). Ixz: the
-         source's product of inertia +2134 (+sum m x z) is the tensor element -2134. -->
-    <mass value="7258" unit="kg"/>
-    <inertia value="7406 53513 50012 0 -2134 0" unit="kg*m^2"/>
+    <!-- gross mass and inertia at 7258 kg about the aircraft CG (the part frame's origin),
+         CR-166309 (DATASHEET 13a); Ixz: the source's product of inertia +2134 (+sum m x z) is the
+         tensor element -2134. The rotors are parts of their own, so the fuselage part carries
+         the gross values less the main rotor (4 x 116.53 kg blades, 300 kg hub) and the tail rotor (4 x 4.5 kg, 15 kg hub) taken as point masses at their hubs: its mass, the CG offset
+         that keeps the aircraft CG at the origin, and the inertia about its own CG follow
+         (parallel-axis theorem). -->
+    <mass value="6458.9" unit="kg"/>
+    <com value="-0.001 -0.002 0.202" unit="m"/>
+    <inertia value="5013 48011 46894 -113 -2071 -25" unit="kg*m^2"/>
     <!-- on the ground: CG 1.8 m above it (estimate; the reference data give wheelbase and track only) -->
     <initial>
       <position value="0 0 -1.80" unit="m"/>
     </initial>
     <!-- landing gear: wheelbase 8.82 m, track 2.71 m (DATASHEET 1); the main-gear station (1.3 m ahead
          of the CG), the contact height and the tyre/oleo stiffness and damping are estimates -->
+    <!-- main wheels braked (parking brake set for start-up): rolling friction as the side friction -->
     <contact name="left_main" type="wheel"><location value="1.3 -1.355 1.80" unit="m"/>
-      <stiffness value="4e5" unit="N/m"/><damping value="4e4" unit="N*s/m"/><friction value="0.6"/></contact>
+      <stiffness value="4e5" unit="N/m"/><damping value="4e4" unit="N*s/m"/><friction value="0.6"/>
+      <rolling_friction value="0.6"/></contact>
     <contact name="right_main" type="wheel"><location value="1.3 1.355 1.80" unit="m"/>
-      <stiffness value="4e5" unit="N/m"/><damping value="4e4" unit="N*s/m"/><friction value="0.6"/></contact>
+      <stiffness value="4e5" unit="N/m"/><damping value="4e4" unit="N*s/m"/><friction value="0.6"/>
+      <rolling_friction value="0.6"/></contact>
     <contact name="tail_wheel" type="wheel"><location value="-7.52 0 1.80" unit="m"/>
       <stiffness value="2e5" unit="N/m"/><damping value="2e4" unit="N*s/m"/><friction value="0.6"/></contact>
     <!-- Fuselage aerodynamics, CR-166309 tables copied unchanged from ../shared/reference/uh60a
@@ -177,7 +185,12 @@
     <speed value="124.62" unit="rad/s"/>
     <drive mode="geared" rotor="main"><gear_ratio value="4.6156"/></drive>
     <hub><mass value="15" unit="kg"/><polar_inertia value="0.5" unit="kg*m^2"/></hub>
-    <hinge type="flap"><offset value="0" unit="m"/><delta3 value="35" unit="deg"/></hinge>
+    <hinge type="flap"><offset value="0" unit="m"/><delta3 value="35" unit="deg"/>
+      <!-- flap stops (estimate): at rest the disc stands vertical and gravity swings a free
+           blade about its flap hinge (without stops a blade turned over at ground idle) -->
+      <stops><lower value="-12" unit="deg"/><upper value="12" unit="deg"/>
+        <stiffness value="2e4" unit="N*m/rad"/><damping value="100" unit="N*m*s/rad"/></stops>
+    </hinge>
     <hinge type="feather"><offset value="0" unit="m"/></hinge>
     <blade>
       <mass value="4.5" unit="kg"/><first_moment value="3.77" unit="kg*m"/>
@@ -196,9 +209,22 @@
 
   <!-- flight controls: UH-60A control ranges (CR-166309); SAS gains and actuator values are estimates -->
   <flight_controls rotor="main" tail_rotor="tail" preset="uh60a">
-    <sas><kp value="0.05" unit="s"/><kq value="0.05" unit="s"/><kr value="0.1" unit="s"/><authority value="5" unit="deg"/></sas>
+    <sas><kp value="0.05" unit="s"/><kq value="0.05" unit="s"/><kr value="0.1" unit="s"/>
+      <kphi value="0.5"/><ktheta value="0.5"/><kpsi value="1.0"/><authority value="10" unit="deg"/></sas>
     <cas><collective_to_tail value="0.4"/></cas>
     <actuators><time_constant value="0.05" unit="s"/><rate_limit value="60" unit="deg/s"/></actuators>
     <pilot><collective value="0"/></pilot>
   </flight_controls>
+
+  <!-- the lift-off scenario (rotorsim liftoff, docs/scenarios.md): hover out of ground effect
+       (hub 21.6 m above the ground, h/R = 2.6); the pilot's outer-loop gains are ours -->
+  <liftoff>
+    <ground_idle_time value="10" unit="s"/>
+    <collective_rate value="0.05" unit="1/s"/>
+    <hover_height value="20" unit="m"/>
+    <climb_rate value="1" unit="m/s"/>
+    <k_height value="0.02" unit="1/m"/><k_climb_rate value="0.05" unit="s/m"/><k_height_integral value="0.004" unit="1/m/s"/>
+    <k_trim_attitude value="0.5" unit="1/rad/s"/><k_trim_heading value="0.5" unit="1/rad/s"/>
+    <k_velocity value="0.04" unit="rad*s/m"/><k_velocity_integral value="0.004" unit="rad/m"/>
+  </liftoff>
 </rotorsim>

@@ -16,10 +16,15 @@
 
   <part name="fuselage" kind="body" parent="ground">
     <joint type="free"/>
-    <!-- gross mass and inertia at 7258 kg, CR-166309 (DATASHEET 13a). Ixz: the
-         source's product of inertia +2134 (+sum m x z) is the tensor element -2134. -->
-    <mass value="7258" unit="kg"/>
-    <inertia value="7406 53513 50012 0 -2134 0" unit="kg*m^2"/>
+    <!-- gross mass and inertia at 7258 kg about the aircraft CG (the part frame's origin),
+         CR-166309 (DATASHEET 13a); Ixz: the source's product of inertia +2134 (+sum m x z) is the
+         tensor element -2134. The rotors are parts of their own, so the fuselage part carries
+         the gross values less the main rotor (4 x 116.53 kg blades, 300 kg hub) taken as point masses at their hubs: its mass, the CG offset
+         that keeps the aircraft CG at the origin, and the inertia about its own CG follow
+         (parallel-axis theorem). -->
+    <mass value="6491.9" unit="kg"/>
+    <com value="-0.050 0 0.191" unit="m"/>
+    <inertia value="5158 51114 49861 0 -2717 0" unit="kg*m^2"/>
     <initial>
       <position value="0 0 -200" unit="m"/>
     </initial>

@@ -24,6 +24,7 @@ set(ROTORSIM_TESTS
   test_flight_controls
   test_tail_rotor
   test_power_balance
+  test_liftoff
 )
 foreach(t ${ROTORSIM_TESTS})
   add_executable(${t} ${t}.cpp)

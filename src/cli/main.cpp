@@ -2,6 +2,7 @@
 #include "rotorsim/Error.h"
 #include "rotorsim/Model.h"
 #include "rotorsim/RotorTest.h"
+#include "rotorsim/Scenario.h"
 #include "rotorsim/Simulation.h"
 
 #include <CLI/CLI.hpp>
@@ -99,6 +100,15 @@ int main(int argc, char** argv) {
     rotor->add_option("--height-m", height, "hub height above the ground [m] (default: out of ground effect)");
     rotor->add_flag("--json", json, "print one JSON object");
 
+    auto* liftoff = app.add_subcommand("liftoff", "scenario: engine start and rotor run-up on the ground, lift-off, "
+                                                  "climb and a held hover; writes a CSV, prints what it measured");
+    liftoff->add_option("model", model, "model file (XML) with flight controls and engines")->required();
+    liftoff->add_option("--out", out, "CSV output file (default: MODELNAME_liftoff.csv)");
+    liftoff->add_option("--output-interval", outInterval, "CSV row spacing [s] (default: the model's)");
+    liftoff->add_option("--dt", dt, "fixed step [s]");
+    liftoff->add_option("--integrator", integrator, "rk4, rk3, see2 or rkmerson");
+    liftoff->add_flag("--json", json, "print one JSON object");
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -160,6 +170,53 @@ int main(int argc, char** argv) {
                 std::printf("thrust %.1f N  torque %.1f N m  power %.1f W\n", r.thrust, r.torque, r.power);
             }
             return r.converged ? 0 : 3;
+        }
+        if (liftoff->parsed()) {
+            opts.csvPath = out.empty() ? desc.name + "_liftoff.csv" : out;
+            rotorsim::Simulation sim(desc, opts);
+            for (const auto& w : sim.getWarnings()) std::cerr << "rotorsim: warning: " << w << "\n";
+            rotorsim::LiftoffResult r;
+            try {
+                r = rotorsim::runLiftoff(sim);
+            } catch (const rotorsim::DivergenceError& e) {
+                sim.flush();
+                std::cerr << "rotorsim: " << e.what() << "; output so far kept in " << opts.csvPath << "\n";
+                return 3;
+            } catch (const rotorsim::UsageError&) {
+                sim.flush();
+                throw;
+            }
+            sim.flush();
+            const double d = 180 / 3.14159265358979323846;
+            if (json) {
+                nlohmann::json j = {{"model", desc.name}, {"csv", opts.csvPath}, {"governed_s", r.governedTime},
+                                    {"liftoff_s", r.liftoffTime}, {"liftoff_collective_1", r.liftoffCollective},
+                                    {"hover_start_s", r.hoverStart}, {"hover_end_s", r.hoverEnd},
+                                    {"height_ref_m", r.heightRef}, {"max_height_error_m", r.maxHeightError},
+                                    {"mean_phi_deg", r.meanPhi * d}, {"mean_theta_deg", r.meanTheta * d},
+                                    {"mean_psi_deg", r.meanPsi * d}, {"max_phi_dev_deg", r.maxPhiDev * d},
+                                    {"max_theta_dev_deg", r.maxThetaDev * d}, {"max_psi_dev_deg", r.maxPsiDev * d},
+                                    {"max_ground_speed_m_s", r.maxGroundSpeed}, {"weight_N", r.weight},
+                                    {"main_thrust_N", r.mainThrust}, {"main_power_W", r.mainPower},
+                                    {"main_CT_1", r.mainCT}, {"main_omega_rad_s", r.mainOmega},
+                                    {"tail_thrust_N", r.tailThrust}, {"tail_power_W", r.tailPower},
+                                    {"main_ideal_power_W", r.mainIdealPower}, {"power_ratio_1", r.powerRatio}};
+                std::cout << j.dump() << "\n";
+            } else {
+                std::printf("lift-off scenario, %s (CSV %s)\n", desc.name.c_str(), opts.csvPath.c_str());
+                std::printf("rotor governed at %.2f s; lift-off at %.2f s, collective %.3f\n", r.governedTime,
+                            r.liftoffTime, r.liftoffCollective);
+                std::printf("hover %.2f .. %.2f s at %.2f m: max height error %.3f m\n", r.hoverStart, r.hoverEnd,
+                            r.heightRef, r.maxHeightError);
+                std::printf("attitude mean phi %.2f theta %.2f psi %.2f deg; max deviation %.2f %.2f %.2f deg; "
+                            "max ground speed %.2f m/s\n", r.meanPhi * d, r.meanTheta * d, r.meanPsi * d,
+                            r.maxPhiDev * d, r.maxThetaDev * d, r.maxPsiDev * d, r.maxGroundSpeed);
+                std::printf("main thrust %.0f N (weight %.0f N), CT %.5f, power %.0f W; tail thrust %.0f N, power %.0f W\n",
+                            r.mainThrust, r.weight, r.mainCT, r.mainPower, r.tailThrust, r.tailPower);
+                std::printf("momentum ideal power %.0f W; (main + tail) / (ideal/0.7 + tail) = %.3f\n",
+                            r.mainIdealPower, r.powerRatio);
+            }
+            return 0;
         }
         if (run->parsed()) {
             opts.csvPath = out.empty() ? desc.name + ".csv" : out;

@@ -509,6 +509,38 @@ void readSimulation(Elem& e, ModelDesc& model) {
     e.finish();
 }
 
+void readLiftoff(Elem& e, ModelDesc& m) {
+    auto& d = m.liftoff;
+    d.present = true;
+    d.sourceLine = e.line();
+    d.groundIdleTime = e.quantity("ground_idle_time", kTime, d.groundIdleTime);
+    d.maxRunupTime = e.quantity("max_runup_time", kTime, d.maxRunupTime);
+    d.speedTolerance = e.quantity("speed_tolerance", kDimless, d.speedTolerance);
+    d.speedSettleTime = e.quantity("speed_settle_time", kTime, d.speedSettleTime);
+    d.collectiveRate = e.quantity("collective_rate", dim(0, 0, -1, 0), d.collectiveRate);
+    d.liftoffRise = e.quantity("liftoff_rise", kLength, d.liftoffRise);
+    d.hoverHeight = e.quantity("hover_height", kLength, d.hoverHeight);
+    d.climbRate = e.quantity("climb_rate", kVelocity, d.climbRate);
+    d.hoverSettleTime = e.quantity("hover_settle_time", kTime, d.hoverSettleTime);
+    d.hoverDuration = e.quantity("hover_duration", kTime, d.hoverDuration);
+    d.pilotInterval = e.quantity("pilot_interval", kTime, d.pilotInterval);
+    d.kHeight = e.quantity("k_height", dim(0, -1, 0, 0), d.kHeight);
+    d.kClimbRate = e.quantity("k_climb_rate", dim(0, -1, 1, 0), d.kClimbRate);
+    d.kHeightIntegral = e.quantity("k_height_integral", dim(0, -1, -1, 0), d.kHeightIntegral);
+    d.kTrimAttitude = e.quantity("k_trim_attitude", dim(0, 0, -1, -1), d.kTrimAttitude);
+    d.kTrimHeading = e.quantity("k_trim_heading", dim(0, 0, -1, -1), d.kTrimHeading);
+    d.kVelocity = e.quantity("k_velocity", dim(0, -1, 1, 1), d.kVelocity);
+    d.kVelocityIntegral = e.quantity("k_velocity_integral", dim(0, -1, 0, 1), d.kVelocityIntegral);
+    d.attitudeRefLimit = e.quantity("attitude_ref_limit", kAngle, d.attitudeRefLimit);
+    for (double v : {d.groundIdleTime, d.hoverSettleTime, d.kHeight, d.kClimbRate, d.kHeightIntegral, d.kTrimAttitude,
+                     d.kTrimHeading, d.kVelocity, d.kVelocityIntegral})
+        if (v < 0) e.fail("times and gains must not be negative");
+    for (double v : {d.maxRunupTime, d.speedTolerance, d.speedSettleTime, d.collectiveRate, d.liftoffRise, d.hoverHeight,
+                     d.climbRate, d.hoverDuration, d.pilotInterval, d.attitudeRefLimit})
+        if (v <= 0) e.fail("run-up time and tolerance, rates, heights, durations, pilot interval and limit must be positive");
+    e.finish();
+}
+
 void readFlightControls(Elem& e, ModelDesc& m) {
     auto& f = m.flightControls;
     f.enabled = true;
@@ -597,6 +629,7 @@ ModelDesc readDocument(tinyxml2::XMLDocument& doc, const Ctx& ctx) {
     for (auto& r : e.children("rotor")) readRotor(r, model);
     for (auto& m : e.children("mass_change")) readMassChange(m, model);
     if (auto f = e.child("flight_controls")) readFlightControls(*f, model);
+    if (auto l = e.child("liftoff")) readLiftoff(*l, model);
     e.finish();
     checkModel(model);
     return model;

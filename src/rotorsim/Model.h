@@ -322,6 +322,34 @@ struct FlightControlsDesc {
     int sourceLine = 0;
 };
 
+/// The lift-off scenario's pilot (`rotorsim liftoff`, rotorsim/Scenario.h):
+/// its timings and the outer-loop gains of its height hold, trim follow-up
+/// and translational-rate hold. `<liftoff>` in a model file; every value has
+/// the documented default below (docs/model-format.md).
+struct LiftoffDesc {
+    bool present = false;
+    double groundIdleTime = 10;    ///< [s] engines at ground idle before the pilot selects flight
+    double maxRunupTime = 120;     ///< [s] the rotor must be governed by then
+    double speedTolerance = 0.01;  ///< |Omega/Omega_ref - 1| that counts as governed
+    double speedSettleTime = 3;    ///< [s] governed this long before the collective rises
+    double collectiveRate = 0.05;  ///< pilot collective rise rate on the ground [1/s]
+    double liftoffRise = 0.3;      ///< rise of the root above its rest height that counts as lift-off [m]
+    double hoverHeight = 20;       ///< hover height of the root above the ground [m]
+    double climbRate = 1.0;        ///< [m/s]
+    double hoverSettleTime = 10;   ///< [s] from reaching the hover height to the start of the hover window
+    double hoverDuration = 20;     ///< [s] hover window
+    double pilotInterval = 0.01;   ///< the pilot's sample time [s]
+    double kHeight = 0.02;         ///< height hold: collective per m of height error [1/m]
+    double kClimbRate = 0.05;      ///< collective per m/s of climb-rate error [s/m]
+    double kHeightIntegral = 0.004;///< collective rate per m of height error [1/(m s)]
+    double kTrimAttitude = 0.5;    ///< stick trim follow-up: stick rate per rad of attitude error [1/(rad s)]
+    double kTrimHeading = 0.5;     ///< pedal trim follow-up [1/(rad s)]
+    double kVelocity = 0.02;       ///< attitude reference per m/s of ground speed [rad s/m]
+    double kVelocityIntegral = 0.002; ///< its integral (finds the hover trim attitude) [rad/m]
+    double attitudeRefLimit = 0.26;///< |phi_ref|, |theta_ref - theta_rest| limit [rad]
+    int sourceLine = 0;
+};
+
 struct ModelDesc {
     std::string name;
     std::string sourceFile;
@@ -331,6 +359,7 @@ struct ModelDesc {
     RootInitial initial;
     AtmosphereDesc atmosphere;
     FlightControlsDesc flightControls;
+    LiftoffDesc liftoff;
     std::vector<MassChange> massChanges;
 
     const PartDesc* findPart(const std::string& name) const;

@@ -78,8 +78,12 @@ public:
     std::vector<double> getChannels() const;
 
     /// Controls: "ROTOR.theta0", "ROTOR.theta1s", "ROTOR.theta1c" [rad],
-    /// "ROTOR.drive_torque" [N m], "ROTOR.speed_ref" [rad/s]. Settable while
-    /// running; takes effect at the next step.
+    /// "ROTOR.drive_torque" [N m], "ROTOR.speed_ref" [rad/s]; with flight
+    /// controls "fcs.lateral", "fcs.longitudinal", "fcs.pedal" [-1, 1],
+    /// "fcs.collective" [0, 1], hold references "fcs.phi_ref", "fcs.theta_ref",
+    /// "fcs.psi_ref" [rad] and switches "fcs.sas", "fcs.attitude_hold",
+    /// "fcs.heading_hold", "fcs.cas" (0 or 1). Settable while running; takes
+    /// effect at the next step.
     void setControl(const std::string& name, double value);
     double getControl(const std::string& name) const;
     std::vector<std::string> getControlNames() const;
@@ -106,6 +110,8 @@ public:
     /// (generalized force times generalized speed), same order [W]. Their sum
     /// is the rate of change of kinetic energy.
     std::vector<double> calcPowerByForce() const;
+    /// Mass of everything that moves (ground excluded) [kg].
+    double getTotalMass() const;
     /// Kinetic energy of the multibody system [J].
     double calcKineticEnergy() const;
 

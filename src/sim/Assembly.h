@@ -76,7 +76,7 @@ struct ContactRuntime {
 /// Normal and friction force of one contact at a state, in ground [N].
 /// Flight controls on the system: the component, the rotor it drives, the pilot's inputs.
 struct FcsRuntime {
-    systems::FlightControls model;
+    mutable systems::FlightControls model; ///< switches may change while running
     int rotor = -1;
     int tailRotor = -1;
     mutable systems::FcsInputs pilot; ///< positions, switches-free references; rates filled from the state

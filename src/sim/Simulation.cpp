@@ -188,6 +188,8 @@ struct Simulation::Impl {
             addChannel("x_m", pos(0));
             addChannel("y_m", pos(1));
             addChannel("z_m", pos(2));
+            // height of the root part's origin above the ground plane z = 0
+            addChannel("height_m", [f = pos(2)](const State& s) { return -f(s); });
             addChannel("vn_m_s", vel(0));
             addChannel("ve_m_s", vel(1));
             addChannel("vd_m_s", vel(2));
@@ -500,7 +502,24 @@ double* findControl(std::vector<RotorRuntime>& rotors, const std::string& name) 
 }
 } // namespace
 
+namespace {
+bool* findFcsSwitch(Assembly& a, const std::string& name) {
+    if (!a.fcs) return nullptr;
+    auto& p = a.fcs->model.updParams();
+    if (name == "fcs.sas") return &p.sasOn;
+    if (name == "fcs.attitude_hold") return &p.attitudeHoldOn;
+    if (name == "fcs.heading_hold") return &p.headingHoldOn;
+    if (name == "fcs.cas") return &p.casOn;
+    return nullptr;
+}
+} // namespace
+
 void Simulation::setControl(const std::string& name, double value) {
+    if (bool* sw = findFcsSwitch(m_impl->asmb, name)) {
+        if (value != 0 && value != 1) throw UsageError("switch '" + name + "' takes 0 (off) or 1 (on)");
+        *sw = value != 0;
+        return;
+    }
     if (double* f = findFcsControl(m_impl->asmb, name)) {
         if (!std::isfinite(value)) throw UsageError("control '" + name + "' must be finite");
         *f = value;
@@ -525,6 +544,7 @@ void Simulation::setControl(const std::string& name, double value) {
 }
 
 double Simulation::getControl(const std::string& name) const {
+    if (bool* sw = findFcsSwitch(m_impl->asmb, name)) return *sw ? 1 : 0;
     if (double* f = findFcsControl(m_impl->asmb, name)) return *f;
     double* c = findControl(m_impl->asmb.rotors, name);
     if (!c) throw UsageError("unknown control '" + name + "'");
@@ -538,7 +558,8 @@ std::vector<std::string> Simulation::getControlNames() const {
         if (r.engines) out.push_back(r.desc.name + ".engine_mode");
     }
     if (m_impl->asmb.fcs)
-        for (const char* w : {"lateral", "longitudinal", "collective", "pedal", "phi_ref", "theta_ref", "psi_ref"})
+        for (const char* w : {"lateral", "longitudinal", "collective", "pedal", "phi_ref", "theta_ref", "psi_ref", "sas",
+                              "attitude_hold", "heading_hold", "cas"})
             out.push_back(std::string("fcs.") + w);
     return out;
 }
@@ -658,6 +679,8 @@ std::vector<double> Simulation::calcPowerByForce() const {
     for (const Vector& f : calcGeneralizedForceByElement(m_impl->asmb, s)) out.push_back(~f * s.getU());
     return out;
 }
+
+double Simulation::getTotalMass() const { return m_impl->asmb.matter.calcSystemMass(m_impl->kinematics()); }
 
 double Simulation::calcKineticEnergy() const {
     const State& s = m_impl->kinematics();

@@ -58,6 +58,7 @@ public:
     /// Clamp actuator positions to their ranges.
     FcsOutputs clampToRange(const FcsOutputs& a) const;
     const FcsParams& getParams() const { return m_p; }
+    FcsParams& updParams() { return m_p; }
 
 private:
     FcsParams m_p;
