@@ -30,6 +30,7 @@ add_library(rotorsim_aero OBJECT
   aero/Inflow.cpp
   aero/BodyAero.cpp
   aero/Turbulence.cpp
+  aero/BaileyRotor.cpp
 )
 target_include_directories(rotorsim_aero PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rotorsim_aero PUBLIC Eigen3::Eigen)
@@ -59,6 +60,7 @@ add_library(rotorsim SHARED
   src/sim/AirframeAero.cpp
   src/sim/Engines.cpp
   src/sim/FlightControlsAdapter.cpp
+  src/sim/BaileyRotorAdapter.cpp
   src/scenario/Liftoff.cpp
   $<TARGET_OBJECTS:rotorsim_model>
   $<TARGET_OBJECTS:rotorsim_aero>

@@ -1,13 +1,10 @@
 <?xml version="1.0"?>
-<!-- UH-60A Black Hawk, the whole aircraft as far as built: free fuselage on three wheels, 4-blade
-     fully articulated main rotor with blade-element aerodynamics, blade-element tail rotor geared to
-     it, two T700-size engines through freewheels, flight controls with SAS, airframe aerodynamics
-     with rotor wash. Starts on the ground, engines stopped, rotor at rest.
-     From here on as the articulated model: a 4-blade fully articulated main rotor
-     (coincident flap/lag hinges, feathering bearing, nonlinear lag damper).
-     Blade-element main rotor with Pitt-Peters inflow; no tail rotor, fuselage aerodynamics,
-     engine or flight controls yet (a later issue), so in free flight the aircraft yaws under
-     the rotor torque and is not trimmed.
+<!-- UH-60A Black Hawk, the whole aircraft: free fuselage on three wheels, 4-blade fully
+     articulated main rotor (coincident flap/lag hinges, feathering bearing, nonlinear lag damper)
+     with blade-element aerodynamics and Pitt-Peters inflow, a Bailey-type analytic tail rotor geared to it, two T700-size engines through
+     freewheels, flight controls with SAS and attitude/heading holds, airframe aerodynamics with
+     rotor wash, the lift-off scenario's settings. Starts on the ground, engines stopped, rotor at
+     rest. No trim yet.
      Numbers: ../shared/reference/uh60a/DATASHEET.md (NASA CR-166309, GenHel,
      transcribed in marek-cel/mscsim-docs, CC0). Body axes x fwd, y right, z down;
      origin at the 7258 kg CG (SL 9.09 m, WL 6.38 m). -->
@@ -173,39 +170,33 @@
     </aerodynamics>
   </rotor>
 
-  <!-- tail rotor (DATASHEET 10): R 1.675 m, 4 blades, chord 0.25 m, SC1095, twist -18 deg, tip-loss
-       factor 0.92, 124.62 rad/s (gear ratio 4.6156 to the main rotor), hub at SL 18.59 / BL 0.36 /
-       WL 8.25; thrust to starboard, canted 20 deg (thrust tilted upwards). Rotation direction,
-       flap hinge (at the centre), delta-3, hub and blade mass are not in the reference data:
-       assumptions (blade mass scaled from the main blade by area). -->
-  <rotor name="tail" parent="fuselage" blades="4" direction="ccw">
+  <!-- tail rotor (DATASHEET 10) as a Bailey-type analytic rotor (seed 001 4.2.4; aero/BaileyRotor.h):
+       R 1.675 m, 4 blades, chord 0.25 m, twist -18 deg, tip-loss factor 0.92, 124.62 rad/s (gear ratio
+       4.6156 to the main rotor), hub at SL 18.59 / BL 0.36 / WL 8.25; thrust to starboard, canted 20 deg
+       (thrust tilted upwards). Section: SC1095 at Mach 0.5 (the 0.75 R Mach in hover) from
+       sc1095_cr166309.csv: lift slope (0.53 + 0.44) / 8 deg = 6.9 /rad, cd0 0.008 (its zero-lift angle,
+       -0.4 deg, is not represented). Not in the reference data (assumptions, as in
+       models/uh60a_bladed_tail.xml): rotation direction, flap hinge at the centre, delta-3 35 deg,
+       blade flap inertia 4.2 kg m^2 and rotor polar inertia 17.3 kg m^2 (4 x 4.2 + hub 0.5); fin
+       blockage 5 % in hover falling to 0 at 25 m/s (estimate for a tractor tail rotor); main-rotor wake
+       at the tail rotor by the geometric skewed cylinder, factor 1 inside. -->
+  <bailey_rotor name="tail" parent="fuselage" blades="4" direction="ccw">
     <location value="-9.50 0.36 -1.87" unit="m"/>
     <hub_orientation value="-90 0 -20" unit="deg"/>
     <radius value="1.675" unit="m"/>
     <speed value="124.62" unit="rad/s"/>
     <drive mode="geared" rotor="main"><gear_ratio value="4.6156"/></drive>
-    <hub><mass value="15" unit="kg"/><polar_inertia value="0.5" unit="kg*m^2"/></hub>
-    <hinge type="flap"><offset value="0" unit="m"/><delta3 value="35" unit="deg"/>
-      <!-- flap stops (estimate): at rest the disc stands vertical and gravity swings a free
-           blade about its flap hinge (without stops a blade turned over at ground idle) -->
-      <stops><lower value="-12" unit="deg"/><upper value="12" unit="deg"/>
-        <stiffness value="2e4" unit="N*m/rad"/><damping value="100" unit="N*m*s/rad"/></stops>
-    </hinge>
-    <hinge type="feather"><offset value="0" unit="m"/></hinge>
-    <blade>
-      <mass value="4.5" unit="kg"/><first_moment value="3.77" unit="kg*m"/>
-      <inertia value="4.2" unit="kg*m^2"/><torsion_inertia value="0.02" unit="kg*m^2"/>
-    </blade>
-    <aerodynamics>
-      <airfoil name="sc1095" file="sc1095_cr166309.csv" alpha_unit="deg"/>
-      <chord value="0.25" unit="m"/>
-      <twist value="-18" unit="deg"/>
-      <root_cutout value="0.2"/>
-      <stations count="6"/>
-      <tip_loss model="factor"><factor value="0.92"/></tip_loss>
-      <inflow model="uniform"/>
-    </aerodynamics>
-  </rotor>
+    <polar_inertia value="17.3" unit="kg*m^2"/>
+    <chord value="0.25" unit="m"/>
+    <twist value="-18" unit="deg"/>
+    <lift_slope value="6.9" unit="1/rad"/>
+    <profile_drag value="0.008"/>
+    <tip_loss value="0.92"/>
+    <blade_flap_inertia value="4.2" unit="kg*m^2"/>
+    <delta3 value="35" unit="deg"/>
+    <blockage><hover value="0.05"/><vanish_speed value="25" unit="m/s"/></blockage>
+    <rotor_wash rotor="main"/>
+  </bailey_rotor>
 
   <!-- flight controls: UH-60A control ranges (CR-166309); SAS gains and actuator values are estimates -->
   <flight_controls rotor="main" tail_rotor="tail" preset="uh60a">

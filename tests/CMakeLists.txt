@@ -25,6 +25,7 @@ set(ROTORSIM_TESTS
   test_tail_rotor
   test_power_balance
   test_liftoff
+  test_bailey_rotor
 )
 foreach(t ${ROTORSIM_TESTS})
   add_executable(${t} ${t}.cpp)

@@ -51,12 +51,14 @@ TEST(PowerBalance, FuselageOnly) { checkBalance("models/fuselage_only.xml", 0.5,
 TEST(PowerBalance, Uh60aArticulated) { checkBalance("models/uh60a_articulated.xml", 3.0, 1.0); }
 TEST(PowerBalance, Uh60aRunUp) { checkBalance("models/uh60a.xml", 4.0, 1.0); }
 TEST(PowerBalance, Uh60aGoverned) { checkBalance("models/uh60a.xml", 12.0, 1.0); }
+TEST(PowerBalance, Uh60aBladedTailRunUp) { checkBalance("models/uh60a_bladed_tail.xml", 4.0, 1.0); }
+TEST(PowerBalance, Uh60aBladedTailGoverned) { checkBalance("models/uh60a_bladed_tail.xml", 12.0, 1.0); }
 
 // A bare hub under the freewheels, lag dampers and tail shaft: the simulation
 // says the step is too coarse (and the balance above would fail: measured
 // 10 % to 50x off at 1 ms, docs/verification.md).
 TEST(PowerBalance, WarnsWhenHubCouplingsOutrunTheStep) {
-    rotorsim::ModelDesc m = rotorsim::loadModel(rt::sourcePath("models/uh60a.xml"));
+    rotorsim::ModelDesc m = rotorsim::loadModel(rt::sourcePath("models/uh60a_bladed_tail.xml"));
     {
         rotorsim::Simulation sim(m, rotorsim::SimulationOptions{});
         EXPECT_TRUE(sim.getWarnings().empty()) << sim.getWarnings().front();

@@ -218,6 +218,18 @@ void checkModel(ModelDesc& model) {
     if (model.flightControls.enabled && !rotorNames.count(model.flightControls.rotor))
         throw ModelError(file, model.flightControls.sourceLine, "flight_controls",
                          "flight_controls names unknown rotor '" + model.flightControls.rotor + "'");
+    for (const auto& b : model.baileyRotors) {
+        const PartDesc* p = model.findPart(b.parent);
+        if (!p || p->kind != PartKind::Body)
+            throw ModelError(b.sourceFile, b.sourceLine, "bailey_rotor", "parent '" + b.parent + "' is not a body part");
+        if (rotorNames.count(b.name))
+            throw ModelError(b.sourceFile, b.sourceLine, "bailey_rotor", "rotor name '" + b.name + "' is used twice");
+        if (!rotorNames.count(b.drivenBy))
+            throw ModelError(b.sourceFile, b.driveLine, "drive", "geared drive names unknown rotor '" + b.drivenBy + "'");
+        if (!b.wash.rotor.empty() && !rotorNames.count(b.wash.rotor))
+            throw ModelError(b.sourceFile, b.sourceLine, "rotor_wash", "rotor_wash names unknown rotor '" + b.wash.rotor + "'");
+        rotorNames.insert(b.name);
+    }
     if (model.flightControls.enabled && !model.flightControls.tailRotor.empty() && !rotorNames.count(model.flightControls.tailRotor))
         throw ModelError(file, model.flightControls.sourceLine, "flight_controls",
                          "flight_controls names unknown tail rotor '" + model.flightControls.tailRotor + "'");

@@ -183,6 +183,64 @@ void readAero(Elem& e, RotorAeroDesc& a) {
     e.finish();
 }
 
+void readRotorWash(Elem& w, AeroBodyDesc::RotorWash& wash) {
+    wash.rotor = w.attr("rotor");
+    if (auto t = w.child("downwash_table")) { wash.downwashVsSkew = readTable(*t, kAngle, kDimless); t->finish(); }
+    if (auto t = w.child("inplane_table")) { wash.inplaneVsSkew = readTable(*t, kAngle, kDimless); t->finish(); }
+    wash.inside = w.quantity("inside", kDimless, 1.0);
+    wash.front = w.quantity("front", kDimless, 0.0);
+    wash.behind = w.quantity("behind", kDimless, 0.0);
+    w.finish();
+}
+
+BaileyRotorDesc readBaileyRotor(Elem& e) {
+    BaileyRotorDesc b;
+    b.sourceFile = e.ctx().file;
+    b.sourceLine = e.line();
+    b.name = e.attr("name");
+    b.parent = e.attr("parent");
+    b.blades = e.intAttr("blades", std::nullopt);
+    if (b.blades < 1 || b.blades > 12) e.fail("attribute 'blades' must be 1..12");
+    b.direction = e.choice("direction", {"ccw", "cw"}, std::nullopt) == "ccw" ? 1 : -1;
+    b.location = e.vec3("location", kLength, std::nullopt);
+    b.orientation = e.vec3("hub_orientation", kAngle, std::nullopt);
+    b.radius = e.quantity("radius", kLength, std::nullopt);
+    b.speed = e.quantity("speed", kAngularRate, std::nullopt, "rated rotor speed, rad/s or rpm");
+    auto d = e.requireChild("drive", "mode=\"geared\" rotor=\"...\" with <gear_ratio>: a Bailey rotor is driven by another rotor");
+    if (d.choice("mode", {"geared"}, std::nullopt) != "geared") d.fail("a Bailey rotor's drive must be geared");
+    b.drivenBy = d.attr("rotor");
+    b.driveLine = d.line();
+    b.gearRatio = d.quantity("gear_ratio", kDimless, std::nullopt, "its speed over the driving rotor's");
+    if (b.gearRatio <= 0) d.fail("gear_ratio must be positive");
+    d.finish();
+    b.polarInertia = e.quantity("polar_inertia", kInertia, std::nullopt, "the rotor's inertia about its shaft");
+    b.chord = e.quantity("chord", kLength, std::nullopt);
+    b.twist = e.quantity("twist", kAngle, 0.0, "linear, root to tip");
+    b.liftSlope = e.quantity("lift_slope", kPerAngle, std::nullopt, "section lift-curve slope, 1/rad");
+    b.cd0 = e.quantity("profile_drag", kDimless, std::nullopt, "section profile-drag coefficient");
+    b.tipLoss = e.quantity("tip_loss", kDimless, 1.0);
+    b.flapInertia = e.quantity("blade_flap_inertia", kInertia, std::nullopt, "per blade, about the flap hinge");
+    b.flapSpring = e.quantity("flap_spring", kRotStiffness, 0.0);
+    b.delta3 = e.quantity("delta3", kAngle, 0.0);
+    b.collective = e.quantity("collective", kAngle, 0.0);
+    if (auto bl = e.child("blockage")) {
+        b.blockageHover = bl->quantity("hover", kDimless, std::nullopt, "thrust fraction lost to the fin in hover");
+        b.blockageVanishSpeed = bl->quantity("vanish_speed", kVelocity, std::nullopt, "air speed where blockage has gone");
+        if (b.blockageHover < 0 || b.blockageHover >= 1) bl->fail("hover blockage must be in [0, 1)");
+        if (b.blockageVanishSpeed <= 0) bl->fail("vanish_speed must be positive");
+        bl->finish();
+    }
+    if (auto w = e.child("rotor_wash")) readRotorWash(*w, b.wash);
+    if (b.radius <= 0 || b.chord <= 0 || b.liftSlope <= 0 || b.flapInertia <= 0 || b.polarInertia <= 0)
+        e.fail("radius, chord, lift_slope, blade_flap_inertia and polar_inertia must be positive");
+    if (b.speed <= 0) e.fail("speed must be positive");
+    if (b.cd0 < 0 || b.flapSpring < 0) e.fail("profile_drag and flap_spring must not be negative");
+    if (b.tipLoss <= 0 || b.tipLoss > 1) e.fail("tip_loss must be in (0, 1]");
+    if (std::abs(b.delta3) >= 1.4) e.fail("delta3 must be below 80 deg in magnitude");
+    e.finish();
+    return b;
+}
+
 AeroBodyDesc readAeroBody(Elem& e) {
     AeroBodyDesc b;
     b.sourceLine = e.line();
@@ -227,15 +285,7 @@ AeroBodyDesc readAeroBody(Elem& e) {
         t.finish();
         b.tables.push_back(tb);
     }
-    if (auto w = e.child("rotor_wash")) {
-        b.wash.rotor = w->attr("rotor");
-        if (auto t = w->child("downwash_table")) { b.wash.downwashVsSkew = readTable(*t, kAngle, kDimless); t->finish(); }
-        if (auto t = w->child("inplane_table")) { b.wash.inplaneVsSkew = readTable(*t, kAngle, kDimless); t->finish(); }
-        b.wash.inside = w->quantity("inside", kDimless, 1.0);
-        b.wash.front = w->quantity("front", kDimless, 0.0);
-        b.wash.behind = w->quantity("behind", kDimless, 0.0);
-        w->finish();
-    }
+    if (auto w = e.child("rotor_wash")) readRotorWash(*w, b.wash);
     if (b.tables.empty()) e.fail("missing <table>: an aero_body needs at least one coefficient table");
     e.finish();
     return b;

@@ -206,5 +206,7 @@ Table1 readTable(Elem& e, const Dim& xDim, const Dim& yDim);
 void readAero(Elem& e, RotorAeroDesc& a);
 /// `<aero_body>` of a part (XmlAeroReader.cpp).
 AeroBodyDesc readAeroBody(Elem& e);
+void readRotorWash(Elem& w, AeroBodyDesc::RotorWash& wash);
+BaileyRotorDesc readBaileyRotor(Elem& e);
 
 } // namespace rotorsim::xml

@@ -627,6 +627,7 @@ ModelDesc readDocument(tinyxml2::XMLDocument& doc, const Ctx& ctx) {
     if (auto a = e.child("atmosphere")) readAtmosphere(*a, model);
     for (auto& p : e.children("part")) readPart(p, "", model);
     for (auto& r : e.children("rotor")) readRotor(r, model);
+    for (auto& b : e.children("bailey_rotor")) model.baileyRotors.push_back(readBaileyRotor(b));
     for (auto& m : e.children("mass_change")) readMassChange(m, model);
     if (auto f = e.child("flight_controls")) readFlightControls(*f, model);
     if (auto l = e.child("liftoff")) readLiftoff(*l, model);

@@ -287,6 +287,29 @@ struct RotorDesc {
     int sourceLine = 0;
 };
 
+/// A rotor as closed-form blade-element integrals (aero/BaileyRotor.h), with no
+/// blade bodies: forces and torque on its parent part at the hub, the drive
+/// torque on the rotor it is geared to. `<bailey_rotor>` (docs/model-format.md).
+struct BaileyRotorDesc {
+    std::string name, parent;
+    int blades = 0;
+    int direction = 1;           ///< +1 counter-clockwise seen from the thrust side, -1 clockwise
+    Vec3 location, orientation;  ///< hub frame in the parent part frame: z along the thrust, x at azimuth 0 [m], [rad]
+    double radius = 0, speed = 0;///< [m], rated speed [rad/s]
+    std::string drivenBy;        ///< the rotor it is geared to
+    int driveLine = 0;           ///< line of its <drive>, for errors
+    double gearRatio = 0;        ///< its speed / the driving rotor's
+    double polarInertia = 0;     ///< about its shaft [kg m^2]; the driving hub gets G^2 times this
+    double chord = 0, twist = 0, liftSlope = 0, cd0 = 0, tipLoss = 1;
+    double flapInertia = 0, flapSpring = 0, delta3 = 0; ///< per blade [kg m^2], [N m/rad]; [rad]
+    double blockageHover = 0;    ///< fin blockage: thrust fraction lost in hover
+    double blockageVanishSpeed = 1e9; ///< air speed at which blockage has fallen linearly to 0 [m/s]
+    AeroBodyDesc::RotorWash wash;///< the main rotor's wake at the hub
+    double collective = 0;       ///< blade pitch at the root (before delta3) unless flight controls own it [rad]
+    std::string sourceFile;
+    int sourceLine = 0;
+};
+
 enum class IntegratorKind { RK4, RK3, SemiExplicitEuler2, RKMerson };
 
 struct SimulationSettings {
@@ -355,6 +378,7 @@ struct ModelDesc {
     std::string sourceFile;
     std::vector<PartDesc> parts;   ///< parents before children after checkModel()
     std::vector<RotorDesc> rotors;
+    std::vector<BaileyRotorDesc> baileyRotors;
     SimulationSettings settings;
     RootInitial initial;
     AtmosphereDesc atmosphere;

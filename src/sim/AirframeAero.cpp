@@ -36,15 +36,15 @@ private:
 
 } // namespace
 
-SimTK::Vec3 calcRotorWash(const Assembly& a, const AeroBodyRuntime& b, const State& s, double* factorOut) {
-    const RotorRuntime& r = a.rotors[b.washRotor];
+SimTK::Vec3 calcRotorWashAt(const Assembly& a, const AeroBodyDesc::RotorWash& wash, int washRotor, const SimTK::Vec3& p_G,
+                            const State& s, double* factorOut) {
+    const RotorRuntime& r = a.rotors[washRotor];
     const RotorWakeState w = calcRotorWake(a, r, s);
-    const auto& mb = a.matter.getMobilizedBody(b.body);
-    const SimTK::Vec3 pS = ~w.X_GS * (mb.getBodyTransform(s) * b.X_BS.p()); // surface point in shaft axes
+    const SimTK::Vec3 pS = ~w.X_GS * p_G; // the point in shaft axes
     double kz = 0, kx = 0;
-    if (!b.wash.downwashVsSkew.empty() || !b.wash.inplaneVsSkew.empty()) {
-        kz = b.wash.downwashVsSkew.eval(w.skew);
-        kx = b.wash.inplaneVsSkew.eval(w.skew);
+    if (!wash.downwashVsSkew.empty() || !wash.inplaneVsSkew.empty()) {
+        kz = wash.downwashVsSkew.eval(w.skew);
+        kx = wash.inplaneVsSkew.eval(w.skew);
     } else {
         // skewed wake cylinder: follow the point up the wake direction to the rotor plane
         const double R = r.aero->radius, below = -pS[2]; // height below the rotor plane
@@ -52,14 +52,19 @@ SimTK::Vec3 calcRotorWash(const Assembly& a, const AeroBodyRuntime& b, const Sta
         const double xd = c * pS[0] + sn * r.aero->direction * pS[1];  // along the downwind direction
         const double yd = -sn * pS[0] + c * r.aero->direction * pS[1];
         const double x0 = below > 0 ? xd - below * std::tan(w.skew) : xd;
-        if (below > 0 && x0 * x0 + yd * yd <= R * R) kz = b.wash.inside;
-        else kz = x0 < 0 ? b.wash.front : b.wash.behind;
+        if (below > 0 && x0 * x0 + yd * yd <= R * R) kz = wash.inside;
+        else kz = x0 < 0 ? wash.front : wash.behind;
     }
     if (factorOut) *factorOut = kz;
     const double v = w.lambda0 * w.omegaR;
     const SimTK::Vec3 downS(0, 0, -kz * v);
     const SimTK::Vec3 aftS(kx * v * std::cos(w.psiDownwind), kx * v * std::sin(w.psiDownwind) * r.aero->direction, 0);
     return w.X_GS.R() * (downS + aftS);
+}
+
+SimTK::Vec3 calcRotorWash(const Assembly& a, const AeroBodyRuntime& b, const State& s, double* factorOut) {
+    const auto& mb = a.matter.getMobilizedBody(b.body);
+    return calcRotorWashAt(a, b.wash, b.washRotor, mb.getBodyTransform(s) * b.X_BS.p(), s, factorOut);
 }
 
 std::pair<SimTK::Vec3, SimTK::Vec3> calcAeroBodyLoads(const Assembly& a, const AeroBodyRuntime& b, const State& s,

@@ -59,6 +59,18 @@ SimTK::MassProperties toSimbody(const MassProperties& m) {
 
 Assembly::Assembly(const ModelDesc& model, bool merge) : m_model(model), matter(system), forces(system) {
     forces.setNumberOfThreads(1);
+    // a Bailey rotor has no bodies: its inertia, referred to the shaft of the rotor that drives it
+    // (G^2 J: the same kinetic energy at the geared speed), goes on that rotor's hub. Half of it
+    // also on each transverse axis, so that the hub stays a physical rigid body (Ixx + Iyy >= Izz).
+    for (const auto& b : m_model.baileyRotors)
+        for (const auto& r : m_model.rotors)
+            if (r.name == b.drivenBy) {
+                auto& m = m_model.updPart(r.hubPart)->mass;
+                const double J = b.gearRatio * b.gearRatio * b.polarInertia;
+                m.Izz += J;
+                m.Ixx += J / 2;
+                m.Iyy += J / 2;
+            }
     const auto& ps = m_model.parts;
     parts.resize(ps.size());
     std::vector<std::vector<int>> children(ps.size());
@@ -226,6 +238,7 @@ Assembly::Assembly(const ModelDesc& model, bool merge) : m_model(model), matter(
     addRotorAerodynamics(*this);
     addGroundContacts(*this);
     addAirframeAerodynamics(*this);
+    addBaileyRotors(*this);
     addEngines(*this);
     addFlightControls(*this);
     system.realizeTopology();

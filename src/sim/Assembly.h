@@ -15,6 +15,7 @@ namespace rotorsim {
 struct RotorAeroRuntime;
 struct EngineSystemRuntime;
 struct AeroBodyRuntime;
+struct BaileyRuntime;
 namespace aero { struct BodyAeroLoads; }
 
 /// Where a part lives in the Simbody tree. Coincident pins (massless parts
@@ -79,6 +80,7 @@ struct FcsRuntime {
     mutable systems::FlightControls model; ///< switches may change while running
     int rotor = -1;
     int tailRotor = -1;
+    int baileyTail = -1;   ///< index into Assembly::bailey when the tail rotor is a Bailey rotor
     mutable systems::FcsInputs pilot; ///< positions, switches-free references; rates filled from the state
     SimTK::MobilizedBodyIndex root;
     mutable double tailPitch = 0;     ///< tail-rotor collective from the actuators [rad]
@@ -107,6 +109,7 @@ public:
     std::vector<BuiltPart> parts; ///< parallel to m_model.parts
     std::vector<ContactRuntime> contacts;
     std::vector<std::shared_ptr<AeroBodyRuntime>> airframe;
+    std::vector<std::shared_ptr<BaileyRuntime>> bailey; ///< analytic (Bailey-type) rotors
     std::shared_ptr<FcsRuntime> fcs;
     SimTK::SubsystemIndex fcsSubsystem;
     /// Steady wind plus the current turbulence gust, in ground [m/s] (gust frozen over a step).
@@ -138,6 +141,7 @@ void addDriveForces(Assembly& a);
 void addPitchLinkForces(Assembly& a);
 void addGroundContacts(Assembly& a);
 void addAirframeAerodynamics(Assembly& a);
+void addBaileyRotors(Assembly& a);
 void addEngines(Assembly& a);
 void addFlightControls(Assembly& a);
 /// Swashplate controls of a rotor at a state: from the flight-control
@@ -152,6 +156,9 @@ std::pair<SimTK::Vec3, SimTK::Vec3> calcAeroBodyLoads(const Assembly& a, const A
                                                       aero::BodyAeroLoads* out = nullptr);
 /// Rotor-wash velocity added at an airframe surface, in ground [m/s]; the downwash factor used.
 SimTK::Vec3 calcRotorWash(const Assembly& a, const AeroBodyRuntime& b, const SimTK::State& s, double* factorOut = nullptr);
+/// Main-rotor wake velocity at a point p_G (ground frame) [m/s], the wash factor in *factorOut.
+SimTK::Vec3 calcRotorWashAt(const Assembly& a, const AeroBodyDesc::RotorWash& wash, int washRotor, const SimTK::Vec3& p_G,
+                            const SimTK::State& s, double* factorOut = nullptr);
 
 SimTK::Vec3 calcContactForce(const Assembly& a, const ContactRuntime& c, const SimTK::State& s);
 

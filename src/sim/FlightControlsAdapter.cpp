@@ -4,6 +4,7 @@
 // Acceleration the actuator rates follow from the pilot positions and the
 // feedback (body rates and attitudes of the root).
 #include "sim/Assembly.h"
+#include "sim/BaileyRotorAdapter.h"
 
 #include "rotorsim/Error.h"
 #include "sim/StateSubsystem.h"
@@ -53,6 +54,8 @@ void addFlightControls(Assembly& a) {
         if (a.rotors[k].desc.name == d.rotor) f->rotor = static_cast<int>(k);
         if (a.rotors[k].desc.name == d.tailRotor) f->tailRotor = static_cast<int>(k);
     }
+    for (size_t k = 0; k < a.bailey.size(); ++k)
+        if (a.bailey[k]->desc.name == d.tailRotor) f->baileyTail = static_cast<int>(k);
     f->pilot.lateral = d.lateral;
     f->pilot.longitudinal = d.longitudinal;
     f->pilot.collective = d.collective;

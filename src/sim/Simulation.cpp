@@ -6,6 +6,7 @@
 #include "sim/Recorder.h"
 #include "aero/Turbulence.h"
 #include "sim/AirframeAero.h"
+#include "sim/BaileyRotorAdapter.h"
 #include "sim/Engines.h"
 #include "sim/RotorAero.h"
 
@@ -286,6 +287,26 @@ struct Simulation::Impl {
                     return k;
                 });
         }
+        for (const auto& b : asmb.bailey) {
+            const Assembly* ap = &asmb;
+            const BaileyRuntime* bp = b.get();
+            const std::string n = b->desc.name;
+            auto ch = [ap, bp](double BaileyLoadsNow::*f, double scale) {
+                return [ap, bp, f, scale](const State& s) { return calcBaileyLoads(*ap, *bp, s).*f * scale; };
+            };
+            addChannel(n + "_omega_rad_s", ch(&BaileyLoadsNow::omega, 1));
+            addChannel(n + "_rpm", ch(&BaileyLoadsNow::omega, 60 / (2 * kPi)));
+            addChannel(n + "_thrust_N", ch(&BaileyLoadsNow::thrust, 1));
+            addChannel(n + "_aero_torque_N_m", ch(&BaileyLoadsNow::torque, 1));
+            addChannel(n + "_CT_1", ch(&BaileyLoadsNow::CT, 1));
+            addChannel(n + "_mu_1", ch(&BaileyLoadsNow::mu, 1));
+            addChannel(n + "_lambda0_1", ch(&BaileyLoadsNow::lambdaInduced, 1));
+            addChannel(n + "_beta0_deg", ch(&BaileyLoadsNow::beta0, kRad2Deg));
+            addChannel(n + "_beta1c_deg", ch(&BaileyLoadsNow::beta1c, kRad2Deg));
+            addChannel(n + "_beta1s_deg", ch(&BaileyLoadsNow::beta1s, kRad2Deg));
+            addChannel(n + "_theta0_deg", ch(&BaileyLoadsNow::theta0, kRad2Deg));
+            addChannel(n + "_blockage_1", ch(&BaileyLoadsNow::blockage, 1));
+        }
         if (asmb.fcs) {
             const Assembly* ap = &asmb;
             const int zi[] = {0, 1, 2, 3};
@@ -485,6 +506,17 @@ double* findFcsControl(Assembly& a, const std::string& name) {
     return nullptr;
 }
 
+double* findBaileyControl(Assembly& a, const std::string& name) {
+    for (size_t k = 0; k < a.bailey.size(); ++k) {
+        auto& b = *a.bailey[k];
+        if (name != b.desc.name + ".theta0") continue;
+        if (a.fcs && a.fcs->baileyTail == static_cast<int>(k))
+            throw UsageError("control '" + name + "' belongs to the flight controls: move fcs.pedal");
+        return &b.theta0;
+    }
+    return nullptr;
+}
+
 double* findControl(std::vector<RotorRuntime>& rotors, const std::string& name) {
     const auto dot = name.find('.');
     if (dot == std::string::npos) return nullptr;
@@ -531,6 +563,11 @@ void Simulation::setControl(const std::string& name, double value) {
         if (name.rfind(owned, 0) == 0)
             throw UsageError("control '" + name + "' belongs to the flight controls: move fcs.collective, fcs.longitudinal, fcs.lateral");
     }
+    if (double* b = findBaileyControl(m_impl->asmb, name)) {
+        if (!std::isfinite(value)) throw UsageError("control '" + name + "' must be finite");
+        *b = value;
+        return;
+    }
     double* c = findControl(m_impl->asmb.rotors, name);
     if (!c) throw UsageError("unknown control '" + name + "'");
     if (!std::isfinite(value)) throw UsageError("control '" + name + "' must be finite");
@@ -545,6 +582,12 @@ void Simulation::setControl(const std::string& name, double value) {
 
 double Simulation::getControl(const std::string& name) const {
     if (bool* sw = findFcsSwitch(m_impl->asmb, name)) return *sw ? 1 : 0;
+    for (const auto& b : m_impl->asmb.bailey)
+        if (name == b->desc.name + ".theta0") {
+            const auto& a = m_impl->asmb;
+            if (a.fcs && a.fcs->baileyTail >= 0 && a.bailey[a.fcs->baileyTail] == b) return m_impl->state().getZ(a.fcsSubsystem)[3];
+            return b->theta0;
+        }
     if (double* f = findFcsControl(m_impl->asmb, name)) return *f;
     double* c = findControl(m_impl->asmb.rotors, name);
     if (!c) throw UsageError("unknown control '" + name + "'");
@@ -557,6 +600,7 @@ std::vector<std::string> Simulation::getControlNames() const {
         for (const char* w : {"theta0", "theta1s", "theta1c", "drive_torque", "speed_ref"}) out.push_back(r.desc.name + "." + w);
         if (r.engines) out.push_back(r.desc.name + ".engine_mode");
     }
+    for (const auto& b : m_impl->asmb.bailey) out.push_back(b->desc.name + ".theta0");
     if (m_impl->asmb.fcs)
         for (const char* w : {"lateral", "longitudinal", "collective", "pedal", "phi_ref", "theta_ref", "psi_ref", "sas",
                               "attitude_hold", "heading_hold", "cas"})
@@ -625,6 +669,22 @@ RotorLoads Simulation::getRotorLoads(const std::string& rotor) const {
         out.hubRoll = m[0];
         out.hubPitch = m[1];
         out.hubForceZ = f[2];
+        return out;
+    }
+    for (const auto& b : a.bailey) {
+        if (b->desc.name != rotor) continue;
+        const BaileyLoadsNow L = calcBaileyLoads(a, *b, m_impl->kinematics());
+        RotorLoads out;
+        out.thrust = L.thrust; out.Hforce = L.Hforce; out.Yforce = L.Yforce;
+        out.torque = L.torque; out.power = L.torque * L.omega;
+        out.CT = L.CT; out.CQ = L.CQ; out.CP = L.CQ; out.CH = L.CH; out.CY = L.CY;
+        out.mu = L.mu; out.lambdaClimb = L.lambdaClimb; out.lambda0 = L.lambdaInduced; out.omega = L.omega;
+        out.psiDownwind = L.psiDownwind;
+        // centre hinge: the hub carries the force and the spring moment (in hub axes)
+        const double Kb = b->desc.flapSpring * b->desc.blades / 2;
+        out.hubRoll = Kb * L.beta1s;
+        out.hubPitch = -Kb * L.beta1c;
+        out.hubForceZ = L.thrust;
         return out;
     }
     throw UsageError("unknown rotor '" + rotor + "'");

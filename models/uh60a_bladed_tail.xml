@@ -1,0 +1,227 @@
+<?xml version="1.0"?>
+<!-- UH-60A Black Hawk, the whole aircraft: free fuselage on three wheels, 4-blade fully
+     articulated main rotor (coincident flap/lag hinges, feathering bearing, nonlinear lag damper)
+     with blade-element aerodynamics and Pitt-Peters inflow, the tail rotor as a second blade-element rotor with blade bodies on its own hub, geared to it (the alternative to models/uh60a.xml's Bailey tail rotor; otherwise the same aircraft), two T700-size engines through
+     freewheels, flight controls with SAS and attitude/heading holds, airframe aerodynamics with
+     rotor wash, the lift-off scenario's settings. Starts on the ground, engines stopped, rotor at
+     rest. No trim yet.
+     Numbers: ../shared/reference/uh60a/DATASHEET.md (NASA CR-166309, GenHel,
+     transcribed in marek-cel/mscsim-docs, CC0). Body axes x fwd, y right, z down;
+     origin at the 7258 kg CG (SL 9.09 m, WL 6.38 m). -->
+<rotorsim name="uh60a_bladed_tail" version="1">
+  <simulation integrator="rk4">
+    <dt value="0.001" unit="s"/>
+    <duration value="20" unit="s"/>
+    <output_interval value="0.01" unit="s"/>
+  </simulation>
+
+  <part name="fuselage" kind="body" parent="ground">
+    <joint type="free"/>
+    <!-- gross mass and inertia at 7258 kg about the aircraft CG (the part frame's origin),
+         CR-166309 (DATASHEET 13a); Ixz: the source's product of inertia +2134 (+sum m x z) is the
+         tensor element -2134. The rotors are parts of their own, so the fuselage part carries
+         the gross values less the main rotor (4 x 116.53 kg blades, 300 kg hub) and the tail rotor (4 x 4.5 kg, 15 kg hub) taken as point masses at their hubs: its mass, the CG offset
+         that keeps the aircraft CG at the origin, and the inertia about its own CG follow
+         (parallel-axis theorem). -->
+    <mass value="6458.9" unit="kg"/>
+    <com value="-0.001 -0.002 0.202" unit="m"/>
+    <inertia value="5013 48011 46894 -113 -2071 -25" unit="kg*m^2"/>
+    <!-- on the ground: CG 1.8 m above it (estimate; the reference data give wheelbase and track only) -->
+    <initial>
+      <position value="0 0 -1.80" unit="m"/>
+    </initial>
+    <!-- landing gear: wheelbase 8.82 m, track 2.71 m (DATASHEET 1); the main-gear station (1.3 m ahead
+         of the CG), the contact height and the tyre/oleo stiffness and damping are estimates -->
+    <!-- main wheels braked (parking brake set for start-up): rolling friction as the side friction -->
+    <contact name="left_main" type="wheel"><location value="1.3 -1.355 1.80" unit="m"/>
+      <stiffness value="4e5" unit="N/m"/><damping value="4e4" unit="N*s/m"/><friction value="0.6"/>
+      <rolling_friction value="0.6"/></contact>
+    <contact name="right_main" type="wheel"><location value="1.3 1.355 1.80" unit="m"/>
+      <stiffness value="4e5" unit="N/m"/><damping value="4e4" unit="N*s/m"/><friction value="0.6"/>
+      <rolling_friction value="0.6"/></contact>
+    <contact name="tail_wheel" type="wheel"><location value="-7.52 0 1.80" unit="m"/>
+      <stiffness value="2e5" unit="N/m"/><damping value="2e4" unit="N*s/m"/><friction value="0.6"/></contact>
+    <!-- Fuselage aerodynamics, CR-166309 tables copied unchanged from ../shared/reference/uh60a
+         (uh60_aero_fuselage_alfwf.csv, _psiwf.csv), at the aerodynamic reference point SL 8.78 /
+         WL 5.94 m (DATASHEET 14). Units: the transcription labels the "/q" tables m^2 and m^3, but
+         the magnitudes are CR-166309's ft^2 / ft^3: D/q = 23.58 at alpha = 0 read as m^2 would be
+         ~86 kN of drag at 150 kt, more than the aircraft weighs; as ft^2 it is 2.19 m^2, a plausible
+         flat-plate area (reference README item 4). We read them as ft^2 and ft^3. psiwf is indexed
+         by the wind-tunnel yaw angle psi = -beta. The tables cover alpha, psi = -90..90 deg and are
+         held at their end values beyond (reversed flow is therefore approximate). -->
+    <aero_body name="fuselage">
+      <location value="0.31 0 0.44" unit="m"/>
+      <table coefficient="drag" variable="alpha" file="uh60_aero_fuselage_alfwf.csv" x_unit="deg" y_unit="ft^2" y_column="2"/>
+      <table coefficient="lift" variable="alpha" file="uh60_aero_fuselage_alfwf.csv" x_unit="deg" y_unit="ft^2" y_column="3"/>
+      <table coefficient="pitch" variable="alpha" file="uh60_aero_fuselage_alfwf.csv" x_unit="deg" y_unit="ft^3" y_column="4"/>
+      <table coefficient="side" variable="yaw_angle" file="uh60_aero_fuselage_psiwf.csv" x_unit="deg" y_unit="ft^2" y_column="2"/>
+      <table coefficient="roll" variable="yaw_angle" file="uh60_aero_fuselage_psiwf.csv" x_unit="deg" y_unit="ft^3" y_column="3"/>
+      <table coefficient="yaw" variable="yaw_angle" file="uh60_aero_fuselage_psiwf.csv" x_unit="deg" y_unit="ft^3" y_column="4"/>
+      <table coefficient="drag" variable="yaw_angle" file="uh60_aero_fuselage_psiwf.csv" x_unit="deg" y_unit="ft^2" y_column="5"/>
+      <!-- main-rotor wash at the fuselage: EKZWF / EKXWF vs wake skew (CR-166309), column at A1F = 0
+           (the tables' dependence on longitudinal flapping is not modelled yet) -->
+      <rotor_wash rotor="main">
+        <downwash_table file="uh60_fuselage_chipmr_ekzwf.csv" x_unit="deg" y_column="3"/>
+        <inplane_table file="uh60_fuselage_chipmr_ekxwf.csv" x_unit="deg" y_column="3"/>
+      </rotor_wash>
+    </aero_body>
+    <!-- Horizontal tail (stabilator) at SL 17.79 / WL 6.20, 4.18 m^2; vertical tail at SL 17.65 /
+         WL 6.93, 3.00 m^2 (CR-166309, DATASHEET 9 and 14). The tables' "C_X" and "C_Z" are drag and
+         lift (reference README item 3); the tail areas as reference areas are our assumption (the
+         transcription states none). The fin's C_Y is positive for positive sideslip, i.e. towards
+         port (a restoring fin force): entered with scale -1 for body y to starboard. No fuselage interference on the tail surfaces yet (dynamic-pressure ratio and fuselage downwash
+         tables are in the reference data). -->
+    <aero_body name="tailplane">
+      <location value="-8.70 0 0.18" unit="m"/>
+      <reference_area value="4.18" unit="m^2"/>
+      <table coefficient="drag" variable="alpha" file="uh60_aero_stab_h.csv" x_unit="deg" y_column="2"/>
+      <table coefficient="lift" variable="alpha" file="uh60_aero_stab_h.csv" x_unit="deg" y_column="3"/>
+      <!-- main-rotor wash at the tailplane: EKZH1 / EKXH1 vs wake skew (CR-166309), A1F = 0 column -->
+      <rotor_wash rotor="main">
+        <downwash_table file="uh60_stab_h_mr_downwash.csv" x_unit="deg" y_column="3"/>
+        <inplane_table file="uh60_stab_h_mr_inplane.csv" x_unit="deg" y_column="3"/>
+      </rotor_wash>
+    </aero_body>
+    <aero_body name="fin">
+      <location value="-8.56 0 -0.55" unit="m"/>
+      <reference_area value="3.00" unit="m^2"/>
+      <table coefficient="drag" variable="beta" file="uh60_aero_stab_v.csv" x_unit="deg" y_column="2"/>
+      <table coefficient="side" variable="beta" file="uh60_aero_stab_v.csv" x_unit="deg" y_column="3" scale="-1"/>
+    </aero_body>
+  </part>
+
+  <rotor name="main" parent="fuselage" blades="4" direction="ccw">
+    <!-- hub SL 8.67 / WL 8.00 about the CG (DATASHEET 14) -->
+    <location value="0.42 0 -1.62" unit="m"/>
+    <!-- 3 deg, direction not stated in the transcription: read as forward (DATASHEET 3, 16.8) -->
+    <shaft_tilt value="3" unit="deg"/>
+    <radius value="8.18" unit="m"/>
+    <speed value="27" unit="rad/s"/>
+    <!-- two T700-GE-700 size engines: 1163 kW at 20 900 rpm = 2188 rad/s -> 531 N m each (J84, DATASHEET 12);
+         gear ratio 2188/27 = 81.0; engine dynamics, losses, clutch and governor values are estimates.
+         Clutch damping 30 N m s/rad: an engaged freewheel slips 17.7 rad/s (0.8 %) at rated torque;
+         a stiffer one is faster than the 1 ms step can follow (see the hub below) -->
+    <drive mode="engines" engine_mode="flight" engine_start="stopped">
+      <gear_ratio value="81.0"/><loss value="0.03"/><accessory_torque value="500" unit="N*m"/>
+      <governor_kp value="4"/><governor_ki value="1.5" unit="1/s"/>
+      <engine name="e1"><rated_torque value="531" unit="N*m"/><rated_turbine_speed value="2188" unit="rad/s"/>
+        <turbine_inertia value="0.6" unit="kg*m^2"/><clutch_damping value="30" unit="N*m*s/rad"/></engine>
+      <engine name="e2"><rated_torque value="531" unit="N*m"/><rated_turbine_speed value="2188" unit="rad/s"/>
+        <turbine_inertia value="0.6" unit="kg*m^2"/><clutch_damping value="30" unit="N*m*s/rad"/></engine>
+    </drive>
+    <!-- hub mass and inertia are not in the reference data: engineering estimate. The polar
+         inertia is the hub's plus the main transmission's rotating parts referred to the rotor
+         shaft (~6 % of the rotor's 9.8e3 kg m^2). The bare hub (~60 kg m^2) under the lag
+         dampers, freewheels and tail shaft makes couplings too fast for a 1 ms step: the
+         simulation warns, and the work-energy balance fails (docs/verification.md). -->
+    <hub>
+      <mass value="300" unit="kg"/>
+      <polar_inertia value="600" unit="kg*m^2"/>
+    </hub>
+    <!-- coincident flap and lag hinges at e = 0.38 m (CR-166309), pitch bearing at the same point -->
+    <hinge type="flap">
+      <offset value="0.38" unit="m"/>
+      <stops>
+        <lower value="-6" unit="deg"/>   <!-- droop stop: estimate -->
+        <upper value="25" unit="deg"/>
+        <stiffness value="1e6" unit="N*m/rad"/>
+        <damping value="1e3" unit="N*m*s/rad"/>
+      </stops>
+    </hinge>
+    <hinge type="lag">
+      <offset value="0.38" unit="m"/>
+      <!-- lag stops (estimate): at rest the blades have no centrifugal stiffening -->
+      <stops>
+        <lower value="-15" unit="deg"/><upper value="15" unit="deg"/>
+        <stiffness value="2e5" unit="N*m/rad"/><damping value="2e3" unit="N*m*s/rad"/>
+      </stops>
+      <!-- lag damper force vs stroke rate, CR-166309 (uh60_main_rotor_fldmr.csv,
+           odd-extended to negative rates). The lever arm is not in the reference
+           data: 0.2 m is an estimate. -->
+      <damper file="uh60_main_rotor_fldmr.csv" x_unit="m/s" y_unit="N">
+        <arm value="0.2" unit="m"/>
+      </damper>
+    </hinge>
+    <hinge type="feather">
+      <offset value="0.38" unit="m"/>
+    </hinge>
+    <!-- one rigid blade; m, S, I about the flap hinge from CR-166309 (DATASHEET 3b).
+         Lag inertia taken equal to flap inertia; torsion inertia is an estimate
+         (~ m c^2 / 12 x 0.5 for c = 0.53 m). -->
+    <blade segments="1">
+      <mass value="116.53" unit="kg"/>
+      <first_moment value="385.66" unit="kg*m"/>
+      <inertia value="2050.81" unit="kg*m^2"/>
+      <torsion_inertia value="2.7" unit="kg*m^2"/>
+    </blade>
+    <!-- Blade-element aerodynamics. Chord 0.53 m, SC1095 everywhere (the SC1094 R8 mid-span
+         section has no coefficient tables in the reference data: SC1095 stands in for it),
+         twist table TWSTMR, tip lift-loss factor BTLMR = 0.97 (all CR-166309). Root cut-out
+         0.17 R: inboard end of the airfoil span (TM-103985 layout). 10 stations of equal annulus
+         area with a 5 % R tip element; Pitt-Peters inflow. -->
+    <aerodynamics>
+      <airfoil name="sc1095" file="sc1095_cr166309.csv" alpha_unit="deg"/>
+      <chord value="0.53" unit="m"/>
+      <twist_table file="uh60_main_rotor_twstmr.csv" x_unit="1" y_unit="deg"/>
+      <root_cutout value="0.17"/>
+      <stations count="10" distribution="equal_annulus"><tip_width value="0.05"/></stations>
+      <tip_loss model="factor"><factor value="0.97"/></tip_loss>
+      <inflow model="pitt_peters"/>
+    </aerodynamics>
+  </rotor>
+
+  <!-- tail rotor (DATASHEET 10): R 1.675 m, 4 blades, chord 0.25 m, SC1095, twist -18 deg, tip-loss
+       factor 0.92, 124.62 rad/s (gear ratio 4.6156 to the main rotor), hub at SL 18.59 / BL 0.36 /
+       WL 8.25; thrust to starboard, canted 20 deg (thrust tilted upwards). Rotation direction,
+       flap hinge (at the centre), delta-3, hub and blade mass are not in the reference data:
+       assumptions (blade mass scaled from the main blade by area). -->
+  <rotor name="tail" parent="fuselage" blades="4" direction="ccw">
+    <location value="-9.50 0.36 -1.87" unit="m"/>
+    <hub_orientation value="-90 0 -20" unit="deg"/>
+    <radius value="1.675" unit="m"/>
+    <speed value="124.62" unit="rad/s"/>
+    <drive mode="geared" rotor="main"><gear_ratio value="4.6156"/></drive>
+    <hub><mass value="15" unit="kg"/><polar_inertia value="0.5" unit="kg*m^2"/></hub>
+    <hinge type="flap"><offset value="0" unit="m"/><delta3 value="35" unit="deg"/>
+      <!-- flap stops (estimate): at rest the disc stands vertical and gravity swings a free
+           blade about its flap hinge (without stops a blade turned over at ground idle) -->
+      <stops><lower value="-12" unit="deg"/><upper value="12" unit="deg"/>
+        <stiffness value="2e4" unit="N*m/rad"/><damping value="100" unit="N*m*s/rad"/></stops>
+    </hinge>
+    <hinge type="feather"><offset value="0" unit="m"/></hinge>
+    <blade>
+      <mass value="4.5" unit="kg"/><first_moment value="3.77" unit="kg*m"/>
+      <inertia value="4.2" unit="kg*m^2"/><torsion_inertia value="0.02" unit="kg*m^2"/>
+    </blade>
+    <aerodynamics>
+      <airfoil name="sc1095" file="sc1095_cr166309.csv" alpha_unit="deg"/>
+      <chord value="0.25" unit="m"/>
+      <twist value="-18" unit="deg"/>
+      <root_cutout value="0.2"/>
+      <stations count="6"/>
+      <tip_loss model="factor"><factor value="0.92"/></tip_loss>
+      <inflow model="uniform"/>
+    </aerodynamics>
+  </rotor>
+
+  <!-- flight controls: UH-60A control ranges (CR-166309); SAS gains and actuator values are estimates -->
+  <flight_controls rotor="main" tail_rotor="tail" preset="uh60a">
+    <sas><kp value="0.05" unit="s"/><kq value="0.05" unit="s"/><kr value="0.1" unit="s"/>
+      <kphi value="0.5"/><ktheta value="0.5"/><kpsi value="1.0"/><authority value="10" unit="deg"/></sas>
+    <cas><collective_to_tail value="0.4"/></cas>
+    <actuators><time_constant value="0.05" unit="s"/><rate_limit value="60" unit="deg/s"/></actuators>
+    <pilot><collective value="0"/></pilot>
+  </flight_controls>
+
+  <!-- the lift-off scenario (rotorsim liftoff, docs/scenarios.md): hover out of ground effect
+       (hub 21.6 m above the ground, h/R = 2.6); the pilot's outer-loop gains are ours -->
+  <liftoff>
+    <ground_idle_time value="10" unit="s"/>
+    <collective_rate value="0.05" unit="1/s"/>
+    <hover_height value="20" unit="m"/>
+    <climb_rate value="1" unit="m/s"/>
+    <k_height value="0.02" unit="1/m"/><k_climb_rate value="0.05" unit="s/m"/><k_height_integral value="0.004" unit="1/m/s"/>
+    <k_trim_attitude value="0.5" unit="1/rad/s"/><k_trim_heading value="0.5" unit="1/rad/s"/>
+    <k_velocity value="0.04" unit="rad*s/m"/><k_velocity_integral value="0.004" unit="rad/m"/>
+  </liftoff>
+</rotorsim>
