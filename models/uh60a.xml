@@ -19,13 +19,14 @@
     <joint type="free"/>
     <!-- gross mass and inertia at 7258 kg about the aircraft CG (the part frame's origin),
          CR-166309 (DATASHEET 13a); Ixz: the source's product of inertia +2134 (+sum m x z) is the
-         tensor element -2134. The rotors are parts of their own, so the fuselage part carries
-         the gross values less the main rotor (4 x 116.53 kg blades, 300 kg hub) and the tail rotor (4 x 4.5 kg, 15 kg hub) taken as point masses at their hubs: its mass, the CG offset
-         that keeps the aircraft CG at the origin, and the inertia about its own CG follow
-         (parallel-axis theorem). -->
-    <mass value="6458.9" unit="kg"/>
-    <com value="-0.001 -0.002 0.202" unit="m"/>
-    <inertia value="5013 48011 46894 -113 -2071 -25" unit="kg*m^2"/>
+         tensor element -2134. The main rotor is parts of its own, so the fuselage part carries the
+         gross values less the main rotor (4 x 116.53 kg blades, 300 kg hub) taken as point masses at
+         the hub: its mass, the CG offset that keeps the aircraft CG at the origin, and the inertia
+         about its own CG follow (parallel-axis theorem). The Bailey tail rotor has no bodies: its
+         mass stays in the fuselage. -->
+    <mass value="6491.9" unit="kg"/>
+    <com value="-0.050 0 0.191" unit="m"/>
+    <inertia value="5158 51114 49861 0 -2717 0" unit="kg*m^2"/>
     <!-- on the ground: CG 1.8 m above it (estimate; the reference data give wheelbase and track only) -->
     <initial>
       <position value="0 0 -1.80" unit="m"/>

@@ -61,6 +61,7 @@ void checkLiftoff(const std::string& file) {
 } // namespace
 
 TEST(Liftoff, Uh60aStartsLiftsOffAndHovers) { checkLiftoff("uh60a.xml"); }
+TEST(Liftoff, Bo105StartsLiftsOffAndHovers) { checkLiftoff("bo105.xml"); }
 
 TEST(Liftoff, ModelWithoutFlightControlsIsRefused) {
     const auto model = rotorsim::loadModel(kDir + "/models/uh60a_articulated.xml");
