@@ -25,6 +25,23 @@ void solve3(const double A[3][3], const double b[3], double x[3]) {
         x[k] = det(M) / d;
     }
 }
+/// Whether x is the momentum root solveMomentumInflow(CT, mu, lc) picks, without iterating:
+/// G(x) = x sqrt(mu^2 + (lc + x)^2) = CT / 2 has several roots only for flow against the
+/// thrust, where G has a local maximum G1 at x1 and minimum G2 at x2 (G' = 0:
+/// 2 x^2 + 3 lc x + lc^2 + mu^2 = 0) and CT / 2 lies between them. Then the normal working state
+/// (largest root, x > x2) is taken for lc >= -2 lambda_h and the windmill state (smallest, x < x1)
+/// beyond, as solveMomentumInflow does. Negative thrust is the mirrored problem.
+bool isMomentumBranch(double CT, double mu, double lc, double x) {
+    if (CT < 0) { CT = -CT; lc = -lc; x = -x; }
+    if (lc >= 0) return true;
+    const double disc = lc * lc - 8 * mu * mu;
+    if (disc <= 0) return true; // G monotonic
+    const double x1 = (-3 * lc - std::sqrt(disc)) / 4, x2 = (-3 * lc + std::sqrt(disc)) / 4;
+    auto G = [&](double v) { return v * std::sqrt(mu * mu + (lc + v) * (lc + v)); };
+    const double half = CT / 2;
+    if (half >= G(x1) || half <= G(x2)) return true; // one root only
+    return lc >= -2 * std::sqrt(half) ? x > x2 : x < x1;
+}
 } // namespace
 
 double BaileyRotorParams::solidity() const { return blades * chord / (kPi * radius); }
@@ -89,39 +106,46 @@ BaileyResult solveBailey(const BaileyRotorParams& p, const BaileyInputs& in) {
             if (std::fabs(step) < 1e-14 * std::max(1.0, std::fabs(x))) { ok = true; break; }
         }
         const double CT = c0 + c1 * (lc + x);
-        if (ok && std::isfinite(x) && CT * x >= 0) {
-            // x sqrt(mu^2 + (lc + x)^2) is monotonic in x (one momentum root) unless the flow comes
-            // against the thrust faster than 2 sqrt(2) mu; otherwise check the root is the branch
-            // solveMomentumInflow picks
-            if (CT * lc >= 0 || lc * lc <= 8 * in.mu * in.mu ||
-                std::fabs(x - solveMomentumInflow(CT, in.mu, lc)) < 1e-10)
-                return calcBaileyAtInflow(p, in, lc + x);
-        }
+        if (ok && std::isfinite(x) && CT * x >= 0 && isMomentumBranch(CT, in.mu, lc, x)) return calcBaileyAtInflow(p, in, lc + x);
     }
-    // General path (descent against the thrust, where momentum theory may have several roots):
-    // f(li) = li - lambda_mom(CT(lc + li)) is increasing (c1 < 0): bracket and refine
-    auto f = [&](double li) { return li - solveMomentumInflow(c0 + c1 * (lc + li), in.mu, lc); };
-    double lo = -0.5, hi = 0.5, flo = f(lo), fhi = f(hi);
-    while (flo > 0 && lo > -64) flo = f(lo *= 2);
-    while (fhi < 0 && hi < 64) fhi = f(hi *= 2);
-    // Illinois regula falsi on the bracket
-    double li = 0;
-    int side = 0;
-    for (int it = 0; it < 200; ++it) {
-        li = fhi != flo ? (lo * fhi - hi * flo) / (fhi - flo) : 0.5 * (lo + hi);
-        const double fl = f(li);
-        if (std::abs(fl) < 1e-15 || hi - lo < 1e-15) break;
-        if (fl > 0) {
-            hi = li; fhi = fl;
-            if (side == 1) flo /= 2;
-            side = 1;
-        } else {
-            lo = li; flo = fl;
-            if (side == -1) fhi /= 2;
-            side = -1;
+    // Flow against the thrust (vortex-ring region), where momentum theory has several roots: every
+    // root of the combined equation by a scan; the one on solveMomentumInflow's branch (largest if
+    // several), else (inside the vortex-ring state no root is consistent with the branch rule: the
+    // branch switches between the thrust levels) the largest in magnitude, continuous with the
+    // normal working state. Glauert's equation holds at the returned inflow in every case.
+    auto h = [&](double x) {
+        const double lam = lc + x;
+        return 2 * x * std::sqrt(in.mu * in.mu + lam * lam) - (c0 + c1 * lam);
+    };
+    double X = 2 * (std::fabs(lc) + std::fabs(c1) + std::sqrt(std::fabs(c0) + std::fabs(c1 * lc)) + 0.01);
+    for (int attempt = 0; attempt < 8; ++attempt, X *= 4) {
+        const int n = 400;
+        double onBranch = 0, anyRoot = 0;
+        bool foundOn = false, foundAny = false;
+        double xa = -X, ha = h(xa);
+        for (int k = 1; k <= n; ++k) {
+            const double xb = -X + 2 * X * k / n, hb = h(xb);
+            if ((ha < 0) != (hb < 0)) {
+                double lo = xa, hi = xb;
+                const bool rising = ha < 0;
+                for (int it = 0; it < 60; ++it) {
+                    const double m = 0.5 * (lo + hi);
+                    ((h(m) < 0) == rising ? lo : hi) = m;
+                }
+                const double x = 0.5 * (lo + hi), CT = c0 + c1 * (lc + x);
+                if (!foundAny || std::fabs(x) > std::fabs(anyRoot)) { anyRoot = x; foundAny = true; }
+                if (CT * x >= 0 && isMomentumBranch(CT, in.mu, lc, x) && (!foundOn || std::fabs(x) > std::fabs(onBranch))) {
+                    onBranch = x;
+                    foundOn = true;
+                }
+            }
+            xa = xb;
+            ha = hb;
         }
+        if (foundOn) return calcBaileyAtInflow(p, in, lc + onBranch);
+        if (foundAny) return calcBaileyAtInflow(p, in, lc + anyRoot);
     }
-    return calcBaileyAtInflow(p, in, lc + li);
+    return calcBaileyAtInflow(p, in, lc); // not reached: h changes sign on a wide enough bracket
 }
 
 } // namespace rotorsim::aero

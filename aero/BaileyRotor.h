@@ -59,10 +59,13 @@ struct BaileyResult {
 /// Loads and flapping at a given total inflow ratio lambda.
 BaileyResult calcBaileyAtInflow(const BaileyRotorParams& p, const BaileyInputs& in, double lambda);
 
-/// Loads with the induced inflow from momentum theory (Glauert's formula,
-/// solveMomentumInflow in aero/Inflow.h) consistent with the thrust: solves
-/// lambda_i = lambda_mom(CT(lambda_c + lambda_i)). CT is linear in lambda, so the
-/// root is found exactly by a scalar bracketed Newton iteration.
+/// Loads with the induced inflow from momentum theory consistent with the thrust:
+/// Glauert's 2 lambda_i sqrt(mu^2 + lambda^2) = CT(lambda), lambda = lambda_c + lambda_i
+/// (CT is linear in lambda). Newton's method first; where the flow comes against
+/// the thrust and several roots exist, the root on solveMomentumInflow's branch
+/// (aero/Inflow.h: normal working state, or windmill brake in fast descent);
+/// inside the vortex-ring state, where no root is consistent with that rule,
+/// the largest, continuous with the normal working state.
 BaileyResult solveBailey(const BaileyRotorParams& p, const BaileyInputs& in);
 
 } // namespace rotorsim::aero

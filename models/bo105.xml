@@ -122,7 +122,8 @@
       <torsion_inertia value="7" unit="kg*m^2"/>
     </blade>
     <!-- chord 0.27 m, linear twist -0.14 rad, lift slope 6.113 /rad, c_d = 0.0074 + 0.00961 alpha
-         + 0.29395 alpha^2 (DATASHEET 1); c_l,max 1.4, aerodynamic root 0.15 R and tip-loss factor 0.97 are
+         + 0.29395 alpha^2 (DATASHEET 1; the equation form takes |alpha| in the linear term, so the drag is
+         even in alpha); c_l,max 1.4, aerodynamic root 0.15 R and tip-loss factor 0.97 are
          our assumptions; 10 stations of equal annulus area, Pitt-Peters inflow -->
     <aerodynamics>
       <airfoil name="padfield" form="equation">

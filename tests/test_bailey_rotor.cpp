@@ -9,6 +9,7 @@
 // with blade-element loads (the multibody rotor, on the test stand).
 #include "TestUtil.h"
 #include "aero/BaileyRotor.h"
+#include "aero/Inflow.h"
 #include "rotorsim/Model.h"
 #include "rotorsim/RotorTest.h"
 #include "rotorsim/Simulation.h"
@@ -82,6 +83,38 @@ TEST(BaileyRotor, Delta3ReducesConingAsItsClosedFormPredicts) {
     const auto r0 = rotorsim::aero::solveBailey(uh60Tail(1, -8, 0), in);
     const auto r45 = rotorsim::aero::solveBailey(uh60Tail(1, -8, 45), in);
     EXPECT_LT(std::hypot(r45.beta1c, r45.beta1s), std::hypot(r0.beta1c, r0.beta1s));
+}
+
+// The inflow solved with the thrust satisfies Glauert's momentum equation in every flow state
+// (climb, hover, edgewise flow, descent, thrust reversal), and is the root solveMomentumInflow
+// (aero/Inflow.h) picks for that thrust wherever one is consistent with its branch rule; the
+// states where none is (the vortex-ring state: flow against the thrust in near-axial flow) are
+// counted, not asserted.
+TEST(BaileyRotor, InflowIsMomentumTheorysInEveryFlowState) {
+    const auto p = uh60Tail(0.92, -18, 35);
+    int n = 0, vrs = 0;
+    double worstGlauert = 0, worstBranch = 0;
+    for (double th : {-5.0, 2.0, 12.0, 25.0})
+        for (double mu : {0.0, 0.004, 0.05, 0.2})
+            for (double lc = -0.12; lc <= 0.08; lc += 0.004) {
+                rotorsim::aero::BaileyInputs in;
+                in.omega = 124.62; in.theta0 = th * kDeg; in.mu = mu; in.lambdaClimb = lc;
+                const auto r = rotorsim::aero::solveBailey(p, in);
+                const double glauert = 2 * r.lambdaInduced * std::hypot(mu, r.lambda) - r.CT;
+                worstGlauert = std::max(worstGlauert, std::abs(glauert));
+                EXPECT_NEAR(glauert, 0, 1e-12) << "theta " << th << " mu " << mu << " lambda_c " << lc;
+                ++n;
+                const double li = rotorsim::aero::solveMomentumInflow(r.CT, mu, lc);
+                if (std::abs(r.lambdaInduced - li) > 1e-8) {
+                    ++vrs;
+                    EXPECT_LT(r.CT * lc, 0) << "off the branch with the flow along the thrust: theta " << th << " lambda_c " << lc;
+                    EXPECT_LT(mu, 0.01) << "off the branch in edgewise flow: theta " << th << " lambda_c " << lc;
+                } else {
+                    worstBranch = std::max(worstBranch, std::abs(r.lambdaInduced - li));
+                }
+            }
+    std::printf("[ measured ] %d flow states: max Glauert residual %.1e; on solveMomentumInflow's branch in %d (max diff %.1e), "
+                "vortex-ring states without a consistent root %d\n", n, worstGlauert, n - vrs, worstBranch, vrs);
 }
 
 // ---- the same rotor two ways ------------------------------------------------------------------

@@ -78,6 +78,9 @@ int main(int argc, char** argv) {
     bench->add_option("--duration", duration, "simulated time [s] (default 2)");
     bench->add_option("--dt", dt, "fixed step [s]");
     bench->add_option("--integrator", integrator, "rk4, rk3, see2 or rkmerson");
+    double warmup = 0.05;
+    bench->add_option("--warmup", warmup, "simulated time run before timing starts [s] (default 0.05; e.g. 30 to time a "
+                                          "helicopter that starts on the ground after its rotor run-up)");
     bench->add_flag("--json", json, "print one JSON object");
 
     auto* rotor = app.add_subcommand("rotor", "isolated rotor on a fixed test stand: run until periodic, report "
@@ -240,7 +243,7 @@ int main(int argc, char** argv) {
         rotorsim::Simulation sim(desc, opts);
         for (const auto& w : sim.getWarnings()) std::cerr << "rotorsim: warning: " << w << "\n";
         const double T = duration > 0 ? duration : 2.0;
-        sim.advanceTo(std::min(0.05, T / 10)); // warm-up
+        sim.advanceTo(warmup > 0 ? warmup : 0.0); // warm-up (not timed)
         const double t0 = sim.getTime();
         const auto r = sim.runTimed(t0 + T);
         const double rtf = r.simSeconds / r.wallSeconds;
