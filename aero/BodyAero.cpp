@@ -28,6 +28,19 @@ BodyAeroLoads BodyAero::calc(double u, double v, double w, double rho) const {
     out.alpha = std::atan2(w, u);
     out.beta = std::atan2(v, std::sqrt(u * u + w * w));
     out.q = 0.5 * rho * V2;
+    const auto& I = m_interference;
+    if (!I.downwashVsAlpha.x.empty() || !I.sidewashVsBeta.x.empty() || !I.qRatioVsAlpha.x.empty() ||
+        !I.qRatioVsBeta.x.empty()) {
+        const double a0 = out.alpha, b0 = out.beta;
+        if (!I.qRatioVsAlpha.x.empty()) out.q *= I.qRatioVsAlpha.eval(a0);
+        if (!I.qRatioVsBeta.x.empty()) out.q *= I.qRatioVsBeta.eval(b0);
+        out.alpha = std::remainder(a0 - I.downwashVsAlpha.eval(a0), 2 * 3.14159265358979323846);
+        out.beta = std::clamp(b0 - I.sidewashVsBeta.eval(b0), -1.5707963267948966, 1.5707963267948966);
+        // the local flow turned to the corrected angles (same speed)
+        u = V * std::cos(out.beta) * std::cos(out.alpha);
+        v = V * std::sin(out.beta);
+        w = V * std::cos(out.beta) * std::sin(out.alpha);
+    }
     const auto c = calcCoefficients(out.alpha, out.beta);
     const double qS = out.q * m_area, qSl = qS * m_length;
     // wind axes in surface axes: drag along -(u, v, w)/V, the way the air moves past the surface

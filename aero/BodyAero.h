@@ -31,13 +31,23 @@ struct BodyTable {
 struct BodyAeroLoads {
     std::array<double, 3> force{};  ///< surface axes [N]
     std::array<double, 3> moment{}; ///< surface axes, about the reference point [N m]
-    double alpha = 0, beta = 0, q = 0;
+    double alpha = 0, beta = 0, q = 0; ///< the flow angles and dynamic pressure the tables saw (after interference)
+};
+
+/// Interference of the fuselage at a tail surface (GenHel style): the local flow angles are
+/// turned by a downwash angle eps(alpha) and a sidewash angle sigma(beta) (alpha' = alpha - eps,
+/// beta' = beta - sigma), and the dynamic pressure is scaled by ratios eta(alpha), eta(beta);
+/// every table is indexed by the surface's own flow angles before the correction. Empty tables: none.
+struct BodyInterference {
+    BodyTable qRatioVsAlpha, qRatioVsBeta; ///< y: q_surface / q [-]
+    BodyTable downwashVsAlpha;             ///< y: eps [rad]
+    BodyTable sidewashVsBeta;              ///< y: sigma [rad]
 };
 
 class BodyAero {
 public:
-    BodyAero(std::vector<BodyTable> tables, double area, double length)
-        : m_tables(std::move(tables)), m_area(area), m_length(length) {}
+    BodyAero(std::vector<BodyTable> tables, double area, double length, BodyInterference interference = {})
+        : m_tables(std::move(tables)), m_area(area), m_length(length), m_interference(std::move(interference)) {}
     /// Loads from the surface's velocity relative to the air (u, v, w) [m/s], surface axes.
     BodyAeroLoads calc(double u, double v, double w, double density) const;
     /// The summed coefficients at (alpha, beta), in the order Drag, Side, Lift, Roll, Pitch, Yaw.
@@ -46,6 +56,7 @@ public:
 private:
     std::vector<BodyTable> m_tables;
     double m_area, m_length;
+    BodyInterference m_interference;
 };
 
 } // namespace rotorsim::aero

@@ -70,8 +70,13 @@
          WL 6.93, 3.00 m^2 (CR-166309, DATASHEET 9 and 14). The tables' "C_X" and "C_Z" are drag and
          lift (reference README item 3); the tail areas as reference areas are our assumption (the
          transcription states none). The fin's C_Y is positive for positive sideslip, i.e. towards
-         port (a restoring fin force): entered with scale -1 for body y to starboard. No fuselage interference on the tail surfaces yet (dynamic-pressure ratio and fuselage downwash
-         tables are in the reference data). -->
+         port (a restoring fin force): entered with scale -1 for body y to starboard. Fuselage interference
+         at the tail surfaces, CR-166309 tables copied unchanged (reference README): dynamic-pressure
+         ratio QH1QWF vs alpha and fuselage downwash angle at the tailplane, ratio QP3QWF vs beta and
+         fuselage sidewash angle at the fin, indexed by the surface's own flow angles (GenHel indexes
+         them by the fuselage's; our approximation); alpha' = alpha - downwash, beta' = beta -
+         sidewash (the sidewash sign is not stated: our reading); the ratios are held at their +/-30
+         deg end values beyond. -->
     <aero_body name="tailplane">
       <location value="-8.70 0 0.18" unit="m"/>
       <reference_area value="4.18" unit="m^2"/>
@@ -82,12 +87,20 @@
         <downwash_table file="uh60_stab_h_mr_downwash.csv" x_unit="deg" y_column="3"/>
         <inplane_table file="uh60_stab_h_mr_inplane.csv" x_unit="deg" y_column="3"/>
       </rotor_wash>
+      <interference>
+        <dynamic_pressure_ratio variable="alpha" file="uh60_stab_h_press_loss.csv" x_unit="deg"/>
+        <downwash_angle file="uh60_stab_h_f_downwash.csv" x_unit="deg" y_unit="deg"/>
+      </interference>
     </aero_body>
     <aero_body name="fin">
       <location value="-8.56 0 -0.55" unit="m"/>
       <reference_area value="3.00" unit="m^2"/>
       <table coefficient="drag" variable="beta" file="uh60_aero_stab_v.csv" x_unit="deg" y_column="2"/>
       <table coefficient="side" variable="beta" file="uh60_aero_stab_v.csv" x_unit="deg" y_column="3" scale="-1"/>
+      <interference>
+        <dynamic_pressure_ratio variable="beta" file="uh60_stab_v_press_loss.csv" x_unit="deg"/>
+        <sidewash_angle file="uh60_stab_v_f_sidewash.csv" x_unit="deg" y_unit="deg"/>
+      </interference>
     </aero_body>
   </part>
 

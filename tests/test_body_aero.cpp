@@ -165,3 +165,59 @@ TEST(RotorWash, TailplaneIncidenceFromWakeDownwash) {
 }
 
 } // namespace
+
+namespace {
+
+// Fuselage interference at a tail surface, with the UH-60A tables (CR-166309): at a body
+// attitude theta in a horizontal wind the surface sees alpha = theta; the loads are those of the
+// lift/drag tables at alpha - eps(alpha), in the flow turned by eps, times q eta(alpha). Oracle:
+// the tables read by hand (linear interpolation between their rows) and the force geometry.
+TEST(AirframeAdapter, TailInterferenceTurnsTheFlowAndScalesTheDynamicPressure) {
+    const double V = 40, rho = 1.225, S = 4.18;
+    const std::string stab = rt::sourcePath("models/uh60_aero_stab_h.csv");
+    for (double thetaDeg : {-10.0, 0.0, 12.5}) {
+        std::ostringstream x;
+        x << R"(<rotorsim name="b" version="1"><simulation><gravity value="0"/><dt value="0.001"/></simulation>
+          <atmosphere><wind value=")" << -V << R"( 0 0"/></atmosphere>
+          <part name="body" parent="ground"><joint type="free"/><mass value="1000"/><inertia value="100 100 100"/>
+            <initial><attitude value="0 )" << thetaDeg << R"( 0" unit="deg"/></initial>
+            <aero_body name="tp"><location value="0 0 0"/><reference_area value=")" << S << R"("/>
+              <table coefficient="drag" variable="alpha" file=")" << stab << R"(" x_unit="deg" y_column="2"/>
+              <table coefficient="lift" variable="alpha" file=")" << stab << R"(" x_unit="deg" y_column="3"/>
+              <interference>
+                <dynamic_pressure_ratio variable="alpha" file=")" << rt::sourcePath("models/uh60_stab_h_press_loss.csv") << R"(" x_unit="deg"/>
+                <downwash_angle file=")" << rt::sourcePath("models/uh60_stab_h_f_downwash.csv") << R"(" x_unit="deg" y_unit="deg"/>
+              </interference>
+            </aero_body></part></rotorsim>)";
+        rotorsim::Simulation sim(rotorsim::loadModelFromString(x.str(), "body.xml"));
+        // by hand: eps(-10) = 0.55, eps(0) = 0.45, eps(12.5) = (0.38 + 0.33)/2; eta(-10) = eta(0) = 0.76,
+        // eta(12.5) = (0.76 + 0.82)/2
+        const std::map<double, std::pair<double, double>> hand = {{-10.0, {0.55, 0.76}}, {0.0, {0.45, 0.76}}, {12.5, {0.355, 0.79}}};
+        const auto [eps, eta] = hand.at(thetaDeg);
+        const double aEff = thetaDeg - eps;
+        EXPECT_NEAR(sim.getChannel("aero_tp_alpha_deg"), aEff, 1e-9);
+        EXPECT_NEAR(sim.getChannel("aero_tp_q_Pa"), 0.5 * rho * V * V * eta, 1e-7 * 0.5 * rho * V * V); // ISA rho to 1e-8
+        // the stab table at aEff by linear interpolation of its rows (10 deg steps near 0)
+        auto rowsAt = [&](double a, int col) {
+            std::ifstream f(stab);
+            std::string line;
+            double xa = -1e9, ya = 0;
+            while (std::getline(f, line)) {
+                std::stringstream ss(line);
+                std::string c1, c2, c3;
+                std::getline(ss, c1, ','); std::getline(ss, c2, ','); std::getline(ss, c3, ',');
+                const double xb = std::stod(c1), yb = std::stod(col == 2 ? c2 : c3);
+                if (xb >= a) return ya + (yb - ya) * (a - xa) / (xb - xa);
+                xa = xb; ya = yb;
+            }
+            return ya;
+        };
+        const double cd = rowsAt(aEff, 2), cl = rowsAt(aEff, 3), qS = 0.5 * rho * V * V * eta * S, a = aEff * rt::kPi / 180;
+        EXPECT_NEAR(sim.getChannel("aero_tp_fx_N"), qS * (-cd * std::cos(a) + cl * std::sin(a)), 1e-6 * qS) << thetaDeg;
+        EXPECT_NEAR(sim.getChannel("aero_tp_fz_N"), qS * (-cd * std::sin(a) - cl * std::cos(a)), 1e-6 * qS) << thetaDeg;
+        std::printf("[ measured ] interference at theta %+.1f deg: tail alpha %.3f deg (eps %.3f), q %.2f Pa (eta %.3f)\n", thetaDeg,
+                    sim.getChannel("aero_tp_alpha_deg"), eps, sim.getChannel("aero_tp_q_Pa"), eta);
+    }
+}
+
+} // namespace

@@ -286,6 +286,17 @@ AeroBodyDesc readAeroBody(Elem& e) {
         b.tables.push_back(tb);
     }
     if (auto w = e.child("rotor_wash")) readRotorWash(*w, b.wash);
+    if (auto in = e.child("interference")) {
+        auto& I = b.interference;
+        for (auto& t : in->children("dynamic_pressure_ratio")) {
+            const bool beta = t.choice("variable", {"alpha", "beta"}, std::nullopt) == "beta";
+            (beta ? I.qRatioVsBeta : I.qRatioVsAlpha) = readTable(t, kAngle, kDimless);
+            t.finish();
+        }
+        if (auto t = in->child("downwash_angle")) { I.downwashVsAlpha = readTable(*t, kAngle, kAngle); t->finish(); }
+        if (auto t = in->child("sidewash_angle")) { I.sidewashVsBeta = readTable(*t, kAngle, kAngle); t->finish(); }
+        in->finish();
+    }
     if (b.tables.empty()) e.fail("missing <table>: an aero_body needs at least one coefficient table");
     e.finish();
     return b;

@@ -121,6 +121,10 @@ struct AeroBodyDesc {
         Table1 downwashVsSkew, inplaneVsSkew; ///< x: chi [rad]; used when not empty
         double inside = 1, front = 0, behind = 0; ///< geometric downwash factors
     } wash;
+    /// Fuselage interference at a tail surface (aero/BodyAero.h BodyInterference): x [rad]
+    struct Interference {
+        Table1 qRatioVsAlpha, qRatioVsBeta, downwashVsAlpha, sidewashVsBeta; ///< y [-], [-], [rad], [rad]
+    } interference;
     int sourceLine = 0;
 };
 

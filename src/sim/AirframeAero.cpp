@@ -97,8 +97,16 @@ void addAirframeAerodynamics(Assembly& a) {
                 bt.y = t.y;
                 tables.push_back(bt);
             }
+            auto toBody = [](const Table1& t) {
+                aero::BodyTable b;
+                b.x = t.x;
+                b.y = t.y;
+                return b;
+            };
+            const aero::BodyInterference inter{toBody(d.interference.qRatioVsAlpha), toBody(d.interference.qRatioVsBeta),
+                                               toBody(d.interference.downwashVsAlpha), toBody(d.interference.sidewashVsBeta)};
             auto rt = std::make_shared<AeroBodyRuntime>(AeroBodyRuntime{
-                d.name, aero::BodyAero(tables, d.area, d.length), a.parts[i].mobod,
+                d.name, aero::BodyAero(tables, d.area, d.length, inter), a.parts[i].mobod,
                 Transform(xyz(d.orientation), SimTK::Vec3(d.location.x, d.location.y, d.location.z)), d.wash, -1});
             if (!d.wash.rotor.empty()) {
                 for (size_t k = 0; k < a.rotors.size(); ++k)
