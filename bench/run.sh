@@ -39,7 +39,7 @@ run uh60a_4x1_rigid_articulated_aero_pp_10st models/uh60a_articulated.xml 0.001
 run uh60a_4x1_rigid_articulated_structure "$W/uh60a_structure.xml" 0.001
 run uh60a_4x1_rigid_articulated_constraint_aero "$W/uh60a_constraint.xml" 0.001
 for n in 1 5 10; do
-  for dt in 0.001 0.0005 0.00025; do run "bo105_4x${n}_flaplag_aero" "$W/bo105_4x$n.xml" "$dt"; done
+  for dt in 0.001 0.000625 0.0005 0.00025; do run "bo105_4x${n}_flaplag_aero" "$W/bo105_4x$n.xml" "$dt"; done
 done
 # whole aircraft, timed after 30 s of engine start and run-up on the ground (rotor governed)
 run uh60a_full_bailey_tail models/uh60a.xml 0.001 30

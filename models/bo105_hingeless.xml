@@ -15,11 +15,12 @@
      uniform EI_flap = 3.0e4 N m^2 puts the first rotating flap frequency near
      Padfield's lambda_beta = 1.117/rev; EI_lag = 1.4e5 N m^2 puts the first lag
      mode near 0.65/rev (soft in-plane). Stiffness-proportional damping 1e-3 s.
-     RK4 is stable with this structure up to a 0.8 ms step and diverges at 1 ms
-     (the stiffest segment modes); 0.5 ms keeps a 1.6x margin. -->
+     RK4 is stable with this structure up to 0.8 ms in hover (10 s) and 0.9 ms at 50 m/s with 12 deg
+     collective (6 s), and diverges at 1 ms (the stiffest segment modes); 0.625 ms (1.6 deg of azimuth
+     per step) keeps a 1.28x margin to the hover limit. -->
 <rotorsim name="bo105_hingeless" version="1">
   <simulation integrator="rk4">
-    <dt value="0.0005" unit="s"/>
+    <dt value="0.000625" unit="s"/>
     <duration value="3" unit="s"/>
     <output_interval value="0.01" unit="s"/>
   </simulation>

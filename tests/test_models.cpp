@@ -34,7 +34,8 @@ TEST_P(ShippedModel, AssemblesAndRuns) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Models, ShippedModel,
-                         ::testing::Values("uh60a_articulated", "bo105_hingeless", "teeter2", "fuselage_only", "uh60a"));
+                         ::testing::Values("uh60a_articulated", "bo105_hingeless", "teeter2", "fuselage_only", "uh60a",
+                                           "uh60a_bladed_tail", "bo105"));
 
 TEST(ShippedModels, ChannelsNameEveryBladeHinge) {
     auto m = rotorsim::loadModel(rt::sourcePath("models/uh60a_articulated.xml"));
