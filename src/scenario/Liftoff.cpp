@@ -95,19 +95,28 @@ LiftoffResult runLiftoff(Simulation& sim) {
     double colInt = col, phiTrim = phiRef, thetaTrim = thetaRef;
     const double hStart = rd.height();
     res.heightRef = d.hoverHeight;
-    const double tClimb = sim.getTime();
-    const double tReach = tClimb + std::max(0.0, d.hoverHeight - hStart) / d.climbRate;
-    res.hoverStart = tReach + d.hoverSettleTime;
-    res.hoverEnd = res.hoverStart + d.hoverDuration;
+    // the height reference climbs at climb_rate and eases into the hover height over the last
+    // climb_rate x kEase metres (v_ref = (h_hover - h_ref) / kEase there), so the collective sees no step
+    constexpr double kEase = 2.0; // [s]
+    double href = hStart;
+    bool reached = false;
+    res.hoverStart = res.hoverEnd = 1e300;
     std::vector<double> phis, thetas, psis;
     double sumT = 0, sumP = 0, sumCT = 0, sumW = 0, sumTt = 0, sumPt = 0;
     long n = 0;
     const double lim = d.attitudeRefLimit;
+    const double climbLimit = res.liftoffTime + 3 * std::abs(d.hoverHeight - hStart) / d.climbRate + 60;
     while (sim.getTime() < res.hoverEnd - 0.5 * dtp) {
         const double t = sim.getTime();
-        const bool climbing = t < tReach;
-        const double href = climbing ? hStart + d.climbRate * (t - tClimb) : d.hoverHeight;
-        const double vref = climbing ? d.climbRate : 0;
+        if (!reached && t > climbLimit)
+            throw UsageError(m.sourceFile + ": lift-off scenario: the height reference did not reach the hover height");
+        const double vref = std::clamp((d.hoverHeight - href) / kEase, -d.climbRate, d.climbRate);
+        href += vref * dtp;
+        if (!reached && std::abs(d.hoverHeight - href) < 0.01) {
+            reached = true;
+            res.hoverStart = t + d.hoverSettleTime;
+            res.hoverEnd = res.hoverStart + d.hoverDuration;
+        }
         const double eh = href - rd.height();
         colInt += d.kHeightIntegral * eh * dtp;
         col = std::clamp(colInt + d.kHeight * eh + d.kClimbRate * (vref - rd.climb()), 0.0, 1.0);
