@@ -193,15 +193,19 @@ void readRotorWash(Elem& w, AeroBodyDesc::RotorWash& wash) {
     w.finish();
 }
 
+void readRotorHeader(Elem& e, std::string& name, std::string& parent, int& blades, int& direction) {
+    name = e.attr("name");
+    parent = e.attr("parent");
+    blades = e.intAttr("blades", std::nullopt);
+    if (blades < 1 || blades > 12) e.fail("attribute 'blades' must be 1..12");
+    direction = e.choice("direction", {"ccw", "cw"}, std::nullopt) == "ccw" ? 1 : -1;
+}
+
 BaileyRotorDesc readBaileyRotor(Elem& e) {
     BaileyRotorDesc b;
     b.sourceFile = e.ctx().file;
     b.sourceLine = e.line();
-    b.name = e.attr("name");
-    b.parent = e.attr("parent");
-    b.blades = e.intAttr("blades", std::nullopt);
-    if (b.blades < 1 || b.blades > 12) e.fail("attribute 'blades' must be 1..12");
-    b.direction = e.choice("direction", {"ccw", "cw"}, std::nullopt) == "ccw" ? 1 : -1;
+    readRotorHeader(e, b.name, b.parent, b.blades, b.direction);
     b.location = e.vec3("location", kLength, std::nullopt);
     b.orientation = e.vec3("hub_orientation", kAngle, std::nullopt);
     b.radius = e.quantity("radius", kLength, std::nullopt);

@@ -208,5 +208,7 @@ void readAero(Elem& e, RotorAeroDesc& a);
 AeroBodyDesc readAeroBody(Elem& e);
 void readRotorWash(Elem& w, AeroBodyDesc::RotorWash& wash);
 BaileyRotorDesc readBaileyRotor(Elem& e);
+/// The attributes every rotor element has: name, parent, blades (1..12), direction (+1 ccw, -1 cw).
+void readRotorHeader(Elem& e, std::string& name, std::string& parent, int& blades, int& direction);
 
 } // namespace rotorsim::xml

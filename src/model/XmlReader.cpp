@@ -455,12 +455,7 @@ void readRotor(Elem& e, ModelDesc& model) {
     RotorSpec r;
     r.file = e.ctx().file;
     r.line = e.line();
-    r.name = e.attr("name");
-    r.parent = e.attr("parent");
-    r.blades = e.intAttr("blades", std::nullopt);
-    if (r.blades < 1 || r.blades > 12) e.fail("attribute 'blades' must be 1..12");
-    const std::string dir = e.choice("direction", {"ccw", "cw"}, std::nullopt);
-    r.direction = dir == "ccw" ? 1 : -1;
+    readRotorHeader(e, r.name, r.parent, r.blades, r.direction);
     r.location = e.vec3("location", kLength, std::nullopt);
     r.shaftTiltForward = e.quantity("shaft_tilt", kAngle, 0.0);
     r.shaftTiltRight = e.quantity("shaft_tilt_lateral", kAngle, 0.0);

@@ -15,8 +15,6 @@ using namespace SimTK;
 
 namespace {
 
-Rotation xyz(const rotorsim::Vec3& a) { return Rotation(BodyRotationSequence, a.x, XAxis, a.y, YAxis, a.z, ZAxis); }
-
 class AirframeForce : public Force::Custom::Implementation {
 public:
     explicit AirframeForce(const Assembly* a) : m_a(a) {}
@@ -107,7 +105,7 @@ void addAirframeAerodynamics(Assembly& a) {
                                                toBody(d.interference.downwashVsAlpha), toBody(d.interference.sidewashVsBeta)};
             auto rt = std::make_shared<AeroBodyRuntime>(AeroBodyRuntime{
                 d.name, aero::BodyAero(tables, d.area, d.length, inter), a.parts[i].mobod,
-                Transform(xyz(d.orientation), SimTK::Vec3(d.location.x, d.location.y, d.location.z)), d.wash, -1});
+                Transform(rotationXYZ(d.orientation), SimTK::Vec3(d.location.x, d.location.y, d.location.z)), d.wash, -1});
             if (!d.wash.rotor.empty()) {
                 for (size_t k = 0; k < a.rotors.size(); ++k)
                     if (a.rotors[k].desc.name == d.wash.rotor) rt->washRotor = static_cast<int>(k);

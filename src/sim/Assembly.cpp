@@ -14,10 +14,6 @@ namespace {
 
 SimTK::Vec3 toVec(const rotorsim::Vec3& v) { return SimTK::Vec3(v.x, v.y, v.z); }
 
-Rotation xyz(const rotorsim::Vec3& a) {
-    return Rotation(BodyRotationSequence, a.x, XAxis, a.y, YAxis, a.z, ZAxis);
-}
-
 /// Swashplate kinematics as a holonomic coordinate coupling:
 ///   f(psi_hub, theta) = theta - (theta0 + theta1s sin(psi) + theta1c cos(psi)) = 0,
 ///   psi = psi_hub + psi_blade0.
@@ -87,7 +83,7 @@ Assembly::Assembly(const ModelDesc& model, bool merge) : m_model(model), matter(
         const auto& p = ps[i];
         MobilizedBody parent = matter.Ground();
         if (p.parent != "ground") parent = matter.updMobilizedBody(parts[findPart(p.parent)].mobod);
-        const Transform X_PJ(xyz(p.joint.orientation), toVec(p.joint.location));
+        const Transform X_PJ(rotationXYZ(p.joint.orientation), toVec(p.joint.location));
         const std::string& n = p.name;
         const bool welded = p.joint.type == JointType::Rigid ||
                             (p.kind == PartKind::Feathering && !p.featheringActive);
@@ -185,7 +181,7 @@ Assembly::Assembly(const ModelDesc& model, bool merge) : m_model(model), matter(
             Transform X_HF;
             for (int j = fi; j != hubIdx && j >= 0;) {
                 const auto& pj = m_model.parts[j];
-                X_HF = Transform(xyz(pj.joint.orientation), toVec(pj.joint.location)) * X_HF;
+                X_HF = Transform(rotationXYZ(pj.joint.orientation), toVec(pj.joint.location)) * X_HF;
                 j = findPart(pj.parent);
             }
             const SimTK::Vec3 xdir = X_HF.R().x();
@@ -249,7 +245,7 @@ bool Assembly::calcX_AncestorPart(int ancestor, int part, Transform& X) const {
     X = Transform();
     int k = part;
     while (k >= 0 && k != ancestor) {
-        X = Transform(xyz(ps[k].joint.orientation), toVec(ps[k].joint.location)) * X;
+        X = Transform(rotationXYZ(ps[k].joint.orientation), toVec(ps[k].joint.location)) * X;
         k = ps[k].parent == "ground" ? -1 : findPart(ps[k].parent);
     }
     return k == ancestor;
@@ -266,7 +262,7 @@ double Assembly::calcInertiaOutboard(int i) const {
         Transform X_IJ;
         int k = static_cast<int>(j);
         while (k >= 0 && k != i) {
-            X_IJ = Transform(xyz(ps[k].joint.orientation), toVec(ps[k].joint.location)) * X_IJ;
+            X_IJ = Transform(rotationXYZ(ps[k].joint.orientation), toVec(ps[k].joint.location)) * X_IJ;
             k = ps[k].parent == "ground" ? -1 : findPart(ps[k].parent);
         }
         if (k != i) continue;

@@ -133,6 +133,10 @@ private:
 };
 
 SimTK::MassProperties toSimbody(const MassProperties& m);
+/// Body-fixed x-y-z rotation from the model file's three angles [rad].
+inline SimTK::Rotation rotationXYZ(const Vec3& a) {
+    return SimTK::Rotation(SimTK::BodyRotationSequence, a.x, SimTK::XAxis, a.y, SimTK::YAxis, a.z, SimTK::ZAxis);
+}
 
 /// Force adapters (HingeForces.cpp): one for all hinge springs, dampers and
 /// stops; one for all rotor drive torques.

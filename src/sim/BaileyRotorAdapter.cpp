@@ -19,8 +19,6 @@ using namespace SimTK;
 
 namespace {
 
-Rotation xyz(const rotorsim::Vec3& a) { return Rotation(BodyRotationSequence, a.x, XAxis, a.y, YAxis, a.z, ZAxis); }
-
 class BaileyForce : public Force::Custom::Implementation {
 public:
     explicit BaileyForce(const Assembly* a) : m_a(a) {}
@@ -118,7 +116,7 @@ void addBaileyRotors(Assembly& a) {
         if (pi < 0 || !a.parts[pi].ownsBody)
             throw ModelError(d.sourceFile, d.sourceLine, "bailey_rotor", "parent '" + d.parent + "' is not a body of its own");
         b->body = a.parts[pi].mobod;
-        b->X_BH = Transform(xyz(d.orientation), SimTK::Vec3(d.location.x, d.location.y, d.location.z));
+        b->X_BH = Transform(rotationXYZ(d.orientation), SimTK::Vec3(d.location.x, d.location.y, d.location.z));
         for (size_t k = 0; k < a.rotors.size(); ++k) {
             if (a.rotors[k].desc.name == d.drivenBy) b->driver = static_cast<int>(k);
             if (!d.wash.rotor.empty() && a.rotors[k].desc.name == d.wash.rotor) b->washRotor = static_cast<int>(k);

@@ -18,8 +18,6 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 
 SimTK::Vec3 toVec(const rotorsim::Vec3& v) { return SimTK::Vec3(v.x, v.y, v.z); }
-Rotation xyz(const rotorsim::Vec3& a) { return Rotation(BodyRotationSequence, a.x, XAxis, a.y, YAxis, a.z, ZAxis); }
-
 std::unique_ptr<aero::Airfoil> makeAirfoil(const AirfoilDesc& d, const RotorDesc& r) {
     if (!d.table) {
         aero::LinearAirfoilParams p;
@@ -169,7 +167,7 @@ void addRotorAerodynamics(Assembly& a) {
         const auto& hubDesc = model.parts[hubIdx];
         const int parentIdx = a.findPart(hubDesc.parent);
         ar->hubParent = a.parts[parentIdx].mobod;
-        ar->X_PJ = Transform(xyz(hubDesc.joint.orientation), toVec(hubDesc.joint.location));
+        ar->X_PJ = Transform(rotationXYZ(hubDesc.joint.orientation), toVec(hubDesc.joint.location));
 
         // the bodies of each blade, with the radius of their frame origin
         struct BladeBody { double r0; BuiltPart bp; };
