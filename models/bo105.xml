@@ -86,10 +86,14 @@
     <!-- two Allison 250-C20B size turboshafts (not in the reference data: public figures, estimates):
          313 kW at 6016 rpm output (630 rad/s) -> 497 N m each; gear ratio 630/44.4 = 14.19. Transmission
          loss 0.12 of the main-rotor torque (DATASHEET 7, HEROES etaTmr; its 0.07 on the tail torque is
-         not separated here). Engine dynamics, clutch and governor values: estimates as for the UH-60A. -->
+         not separated here). Engine dynamics and clutch: estimates as for the UH-60A; governor gains: ours
+         (kp 8, ki 2: the UH-60A's 4 / 1.5 let the speed swing -5 ... +3.4 % in the lift-off's collective rise). -->
     <drive mode="engines" engine_mode="flight" engine_start="stopped">
       <gear_ratio value="14.19"/><loss value="0.12"/><accessory_torque value="100" unit="N*m"/>
-      <governor_kp value="4"/><governor_ki value="1.5" unit="1/s"/>
+      <governor_kp value="8"/><governor_ki value="2" unit="1/s"/>
+      <!-- collective anticipator (estimate): hover fuel over the torque minimum, 0.33 -> 0.82 over
+           5 -> 15.2 deg (measured without it); 5 deg is about zero thrust with the -8 deg twist -->
+      <governor_collective_gain value="2.75" unit="1/rad"/><governor_collective_reference value="5" unit="deg"/>
       <engine name="e1"><rated_torque value="497" unit="N*m"/><rated_turbine_speed value="630" unit="rad/s"/>
         <turbine_inertia value="0.1" unit="kg*m^2"/><clutch_damping value="30" unit="N*m*s/rad"/></engine>
       <engine name="e2"><rated_torque value="497" unit="N*m"/><rated_turbine_speed value="630" unit="rad/s"/>

@@ -118,6 +118,9 @@
     <drive mode="engines" engine_mode="flight" engine_start="stopped">
       <gear_ratio value="81.0"/><loss value="0.03"/><accessory_torque value="500" unit="N*m"/>
       <governor_kp value="4"/><governor_ki value="1.5" unit="1/s"/>
+      <!-- collective anticipator (estimate): the fuel the hover needs over flat pitch, 0.37 -> 0.76 over
+           9.9 -> 17.4 deg (measured without it), from the collective's low stop -->
+      <governor_collective_gain value="3.0" unit="1/rad"/><governor_collective_reference value="9.9" unit="deg"/>
       <engine name="e1"><rated_torque value="531" unit="N*m"/><rated_turbine_speed value="2188" unit="rad/s"/>
         <turbine_inertia value="0.6" unit="kg*m^2"/><clutch_damping value="30" unit="N*m*s/rad"/></engine>
       <engine name="e2"><rated_torque value="531" unit="N*m"/><rated_turbine_speed value="2188" unit="rad/s"/>

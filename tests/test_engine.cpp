@@ -137,6 +137,49 @@ TEST(Engine, CollectiveStepRecoveryMatchesLinearisedGovernor) {
     EXPECT_NEAR(sim.getChannel("main_omega_rad_s"), 27.0, 0.01 * 27); // and recovers
 }
 
+// Collective anticipator (above the torque minimum: this rotor's -13 deg twist puts zero thrust near
+// 10 deg, so the step is 16 -> 18 deg): with fuel fed forward from the collective pitch at the gain that matches
+// the steady fuel change of the step (measured from the run without it), the same step droops much
+// less (the governor no longer waits for the speed error), and the PI loop still brings the rotor back
+// to its reference. A wrong sign of the feed-forward would droop more.
+struct StepResult { double droop, wfBefore, wfAfter; };
+StepResult collectiveStep(double kc) {
+    auto m = stand();
+    m.rotors[0].engines.startRunning = true;
+    m.rotors[0].engines.governorCollectiveGain = kc;
+    m.rotors[0].engines.governorCollectiveReference = 16 * rt::kPi / 180;
+    for (auto& p : m.parts)
+        if (p.name == "main_hub") p.joint.initialRate = 27.0;
+    m.rotors[0].controls.theta0 = 16 * rt::kPi / 180;
+    rotorsim::Simulation sim(m);
+    sim.advanceTo(40.0);
+    StepResult r{0, sim.getChannel("main_e1_wf_1"), 0};
+    sim.setControl("main.theta0", 18 * rt::kPi / 180);
+    double minW = 1e9;
+    const double t0 = sim.getTime();
+    while (sim.getTime() < t0 + 60) {
+        sim.step();
+        minW = std::min(minW, sim.getChannel("main_omega_rad_s"));
+    }
+    EXPECT_NEAR(sim.getChannel("main_omega_rad_s"), 27.0, 0.005 * 27) << "recovers, Kc " << kc;
+    r.droop = 27 - minW;
+    r.wfAfter = sim.getChannel("main_e1_wf_1");
+    return r;
+}
+
+TEST(Engine, CollectiveAnticipatorReducesDroop) {
+    const StepResult plain = collectiveStep(0);
+    const double kc = (plain.wfAfter - plain.wfBefore) / (2 * rt::kPi / 180); // fuel per radian of collective
+    const StepResult ff = collectiveStep(kc);
+    std::printf("[ measured ] collective step 16 -> 18 deg: droop %.4f rad/s without, %.4f rad/s with the matched "
+                "anticipator (%.3f /rad)\n", plain.droop, ff.droop, kc);
+    EXPECT_GT(kc, 0);
+    // the feed-forward removes what the PI loop needs the speed error for; the droop that stays is the
+    // engines' own lag (fuel, gas generator, torque lead-lag: ~1 s against the rotor's instant load),
+    // so "much less" is taken as at least 30 % less (measured: about half)
+    EXPECT_LT(ff.droop, 0.7 * plain.droop);
+}
+
 // Air driving the rotor (upflow through the disc at low pitch, as in autorotation) speeds it
 // above the governed speed; the governor cuts fuel, and once the rotor, geared, runs faster
 // than the turbines the freewheels carry nothing.

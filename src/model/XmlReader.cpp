@@ -162,6 +162,9 @@ void readEngines(Elem& d, EngineSystemDesc& es) {
     es.accessoryTorque = d.quantity("accessory_torque", kTorque, 0.0);
     es.governorKp = d.quantity("governor_kp", kDimless, 5.0);
     es.governorKi = d.quantity("governor_ki", dim(0, 0, -1, 0), 2.0);
+    es.governorCollectiveGain = d.quantity("governor_collective_gain", kPerAngle, 0.0);
+    es.governorCollectiveReference = d.quantity("governor_collective_reference", kAngle, 0.0);
+    if (es.governorCollectiveGain < 0) d.fail("governor_collective_gain must not be negative");
     es.flightIdleWf = d.quantity("flight_idle_fuel", kDimless, 0.3);
     const std::string mode = d.choice("engine_mode", {"ground_idle", "flight_idle", "flight"}, std::string("flight"));
     es.mode = mode == "ground_idle" ? 0 : mode == "flight_idle" ? 1 : 2;

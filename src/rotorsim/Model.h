@@ -180,6 +180,10 @@ struct EngineSystemDesc {
     double accessoryTorque = 0;   ///< at the rotor shaft [N m]
     // PI rotor-speed governor on the normalised error e = (W_ref - W) / W_ref, commanding fuel flow
     double governorKp = 5, governorKi = 2; ///< [-], [1/s]
+    /// Collective anticipator (feed-forward): Wf += Kc max(0, theta0 - theta_ref), theta0 the
+    /// rotor's collective pitch. 0: none.
+    double governorCollectiveGain = 0;      ///< [1/rad]
+    double governorCollectiveReference = 0; ///< [rad]
     int mode = 2;                 ///< 0 ground idle, 1 flight idle, 2 flight (governed)
     double flightIdleWf = 0.3;    ///< fuel flow in flight idle
     bool startRunning = false;    ///< true: start at a mid-power point with the turbines at rotor speed; false: from rest

@@ -11,7 +11,9 @@
 //              does not; it still disengages on rotor overspeed (exactly 0 beyond ~40 eps)
 //   hub:       Q_hub = G (1 - loss) sum Q_c - Q_acc tanh(W / 1 rad/s)
 //   governor (flight mode): e = (W_ref - W)/W_ref, dI/dt = e (held while the command is saturated),
-//              Wf_cmd = clamp(Kp e + Ki I, Wf_i, 1); ground idle: Wf_cmd = Wf_i; flight idle: the flight-idle fuel.
+//              Wf_cmd = clamp(Kp e + Ki I + Kc max(0, theta0 - theta_ref), Wf_i, 1) (Kc: collective
+//              anticipator, feed-forward of the rotor's collective pitch from the state);
+//              ground idle: Wf_cmd = Wf_i; flight idle: the flight-idle fuel.
 #include "sim/Engines.h"
 
 #include "sim/StateSubsystem.h"
@@ -44,16 +46,23 @@ double clutchTorque(const EngineDesc& e, double slip) {
     return e.clutchDamping * kClutchSmoothing * sp;
 }
 
-double wfCommand(const RotorRuntime& r, double omega, double integral) {
+/// The governor's unclamped fuel demand: PI on the speed error plus the collective anticipator.
+double governorDemand(const Assembly& a, const RotorRuntime& r, const State& s, double omega, double integral) {
+    const auto& d = r.engines->desc;
+    const double e = (r.speedRef - omega) / std::max(r.speedRef, 1e-9);
+    double u = d.governorKp * e + d.governorKi * integral;
+    if (d.governorCollectiveGain > 0)
+        u += d.governorCollectiveGain * std::max(0.0, calcControlsAt(a, r, s).theta0 - d.governorCollectiveReference);
+    return u;
+}
+
+double wfCommand(const Assembly& a, const RotorRuntime& r, const State& s, double omega, double integral) {
     const auto& d = r.engines->desc;
     const double wfIdle = d.engines.front().wfIdle;
     switch (static_cast<int>(std::lround(r.engineMode))) {
     case 0: return wfIdle;
     case 1: return std::max(wfIdle, d.flightIdleWf);
-    default: {
-        const double e = (r.speedRef - omega) / std::max(r.speedRef, 1e-9);
-        return std::clamp(d.governorKp * e + d.governorKi * integral, wfIdle, 1.0);
-    }
+    default: return std::clamp(governorDemand(a, r, s, omega, integral), wfIdle, 1.0);
     }
 }
 
@@ -65,7 +74,7 @@ void calcEngineRates(const Assembly& a, const State& s, const Vector& z, Vector&
         const double omega = r.hub.getU(a.matter, s);
         const int iI = es.zStart + kPerEngine * static_cast<int>(es.desc.engines.size());
         const double e = (r.speedRef - omega) / std::max(r.speedRef, 1e-9);
-        const double unclamped = es.desc.governorKp * e + es.desc.governorKi * z[iI];
+        const double unclamped = governorDemand(a, r, s, omega, z[iI]);
         const double wfIdle = es.desc.engines.front().wfIdle;
         // integrate unless saturated and the error pushes further into the limit
         const bool sat = (unclamped >= 1.0 && e > 0) || (unclamped <= wfIdle && e < 0);
@@ -74,7 +83,7 @@ void calcEngineRates(const Assembly& a, const State& s, const Vector& z, Vector&
             const auto& en = es.desc.engines[k];
             const int i = es.zStart + kPerEngine * static_cast<int>(k);
             const double wf = z[i], ng = z[i + 1], x = z[i + 2], wt = z[i + 3];
-            const double cmd = wfCommand(r, omega, z[iI]);
+            const double cmd = wfCommand(a, r, s, omega, z[iI]);
             const double ngc = std::max(ng, 0.2);
             const double T2 = en.torqueLag / ngc, T1 = en.torqueLead / ngc;
             const double qs = staticTorque(en, ng, wt);
@@ -117,7 +126,7 @@ EngineOutputs calcEngine(const Assembly& a, const RotorRuntime& r, int k, const 
     const int iI = es.zStart + kPerEngine * static_cast<int>(es.desc.engines.size());
     const double omega = r.hub.getU(a.matter, s);
     EngineOutputs o;
-    o.wfCmd = wfCommand(r, omega, z[iI]);
+    o.wfCmd = wfCommand(a, r, s, omega, z[iI]);
     o.wf = z[i];
     o.ng = z[i + 1];
     o.turbineSpeed = z[i + 3];
