@@ -34,13 +34,15 @@
          the magnitudes are CR-166309's ft^2 / ft^3: D/q = 23.58 at alpha = 0 read as m^2 would be
          ~86 kN of drag at 150 kt, more than the aircraft weighs; as ft^2 it is 2.19 m^2, a plausible
          flat-plate area (reference README item 4). We read them as ft^2 and ft^3. psiwf is indexed
-         by the wind-tunnel yaw angle psi = -beta. The tables cover alpha, psi = -90..90 deg and are
-         held at their end values beyond (reversed flow is therefore approximate). -->
+         by the wind-tunnel yaw angle psi = -beta. The alpha tables cover -90..90 deg: beyond, they are
+         mirrored fore and aft (beyond="mirror": y(180 - a) = y(a) for drag, -y(a) for lift and pitching
+         moment; our assumption, so that backward flight sees about the forward drag, not the 90 deg
+         one); the psi tables cover the whole beta range (-90..90). -->
     <aero_body name="fuselage">
       <location value="0.31 0 0.44" unit="m"/>
-      <table coefficient="drag" variable="alpha" file="uh60_aero_fuselage_alfwf.csv" x_unit="deg" y_unit="ft^2" y_column="2"/>
-      <table coefficient="lift" variable="alpha" file="uh60_aero_fuselage_alfwf.csv" x_unit="deg" y_unit="ft^2" y_column="3"/>
-      <table coefficient="pitch" variable="alpha" file="uh60_aero_fuselage_alfwf.csv" x_unit="deg" y_unit="ft^3" y_column="4"/>
+      <table coefficient="drag" variable="alpha" file="uh60_aero_fuselage_alfwf.csv" x_unit="deg" y_unit="ft^2" y_column="2" beyond="mirror"/>
+      <table coefficient="lift" variable="alpha" file="uh60_aero_fuselage_alfwf.csv" x_unit="deg" y_unit="ft^2" y_column="3" beyond="mirror"/>
+      <table coefficient="pitch" variable="alpha" file="uh60_aero_fuselage_alfwf.csv" x_unit="deg" y_unit="ft^3" y_column="4" beyond="mirror"/>
       <table coefficient="side" variable="yaw_angle" file="uh60_aero_fuselage_psiwf.csv" x_unit="deg" y_unit="ft^2" y_column="2"/>
       <table coefficient="roll" variable="yaw_angle" file="uh60_aero_fuselage_psiwf.csv" x_unit="deg" y_unit="ft^3" y_column="3"/>
       <table coefficient="yaw" variable="yaw_angle" file="uh60_aero_fuselage_psiwf.csv" x_unit="deg" y_unit="ft^3" y_column="4"/>

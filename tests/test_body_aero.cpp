@@ -67,6 +67,7 @@ TEST(BodyAero, ForcesAreCoefficientsTimesDynamicPressureInWindAxes) {
 
 } // namespace
 
+#include "rotorsim/Error.h"
 #include "rotorsim/Model.h"
 #include "rotorsim/Simulation.h"
 
@@ -218,6 +219,45 @@ TEST(AirframeAdapter, TailInterferenceTurnsTheFlowAndScalesTheDynamicPressure) {
         std::printf("[ measured ] interference at theta %+.1f deg: tail alpha %.3f deg (eps %.3f), q %.2f Pa (eta %.3f)\n", thetaDeg,
                     sim.getChannel("aero_tp_alpha_deg"), eps, sim.getChannel("aero_tp_q_Pa"), eta);
     }
+}
+
+} // namespace
+
+namespace {
+
+// beyond="mirror": a -90..90 deg alpha table (the UH-60A fuselage's, CR-166309) extended fore and
+// aft to +/-180 deg: drag(180 - a) = drag(a), lift(180 - a) = -lift(a), pitch(180 - a) = -pitch(a).
+// Oracle: the CSV rows read by hand.
+TEST(AirframeAdapter, MirroredAlphaTableCoversReversedFlow) {
+    const std::string f = rt::sourcePath("models/uh60_aero_fuselage_alfwf.csv");
+    std::ostringstream x;
+    x << R"(<rotorsim name="b" version="1"><part name="body" parent="ground"><joint type="free"/><mass value="1000"/>
+        <inertia value="100 100 100"/><aero_body name="f"><location value="0 0 0"/>
+          <table coefficient="drag" variable="alpha" file=")" << f << R"(" x_unit="deg" y_unit="ft^2" y_column="2" beyond="mirror"/>
+          <table coefficient="lift" variable="alpha" file=")" << f << R"(" x_unit="deg" y_unit="ft^2" y_column="3" beyond="mirror"/>
+          <table coefficient="pitch" variable="alpha" file=")" << f << R"(" x_unit="deg" y_unit="ft^3" y_column="4" beyond="mirror"/>
+        </aero_body></part></rotorsim>)";
+    const auto m = rotorsim::loadModelFromString(x.str(), "body.xml");
+    const auto& tabs = m.parts[0].aeroBodies[0].tables;
+    ASSERT_EQ(tabs.size(), 3u);
+    auto at = [](const rotorsim::AeroBodyDesc::Table& t, double deg) {
+        rotorsim::Table1 tt{t.x, t.y};
+        return tt.eval(deg * rt::kPi / 180);
+    };
+    const double ft2 = 0.3048 * 0.3048;
+    for (double a : {0.0, 30.0, 60.0, -30.0, -80.0}) {
+        const double mirror = a >= 0 ? 180 - a : -180 - a;
+        EXPECT_NEAR(at(tabs[0], mirror), at(tabs[0], a), 1e-12) << a;
+        EXPECT_NEAR(at(tabs[1], mirror), -at(tabs[1], a), 1e-12) << a;
+        EXPECT_NEAR(at(tabs[2], mirror), -at(tabs[2], a), 1e-12) << a;
+    }
+    EXPECT_NEAR(at(tabs[0], 180), 23.58 * ft2, 0.01 * ft2); // backward flight: the forward drag area (CSV row 0)
+    EXPECT_NEAR(at(tabs[0], -180), at(tabs[0], 180), 1e-12); // continuous across +/-180
+    EXPECT_NEAR(at(tabs[0], 90), 150.0 * ft2, 1e-9);       // the original rows kept
+    // and it is refused where it does not apply
+    std::string bad = x.str();
+    bad.replace(bad.find("variable=\"alpha\""), 16, "variable=\"beta\"");
+    EXPECT_THROW(rotorsim::loadModelFromString(bad, "body.xml"), rotorsim::ModelError);
 }
 
 } // namespace

@@ -4,6 +4,7 @@
 #include "model/XmlElem.h"
 
 #include <algorithm>
+#include <functional>
 #include <cmath>
 #include <map>
 
@@ -283,6 +284,32 @@ AeroBodyDesc readAeroBody(Elem& e) {
         if (v == "yaw_angle") { // psi = -beta
             std::vector<double> x, y;
             for (size_t i = raw.x.size(); i-- > 0;) { x.push_back(-raw.x[i]); y.push_back(raw.y[i]); }
+            tb.x = x;
+            tb.y = y;
+        }
+        // beyond the table: hold its end values (default), or for an alpha table over -90..90 deg
+        // mirror it fore and aft to -180..180: y(180 - a) = s y(a), s = -1 for lift and pitching
+        // moment (their positive senses turn over with the flow), +1 otherwise
+        if (t.choice("beyond", {"hold", "mirror"}, std::string("hold")) == "mirror") {
+            constexpr double kHalf = 1.5707963267948966;
+            if (v != "alpha" || std::abs(tb.x.front() + kHalf) > 1e-9 || std::abs(tb.x.back() - kHalf) > 1e-9)
+                t.fail("beyond=\"mirror\" needs an alpha table from -90 to 90 deg");
+            const double sgn = (tb.coefficient == 2 || tb.coefficient == 4) ? -1.0 : 1.0;
+            Table1 src;
+            src.x = tb.x;
+            src.y = tb.y;
+            std::vector<double> sn{0.0}, sp{0.0}; // source angles of the two extensions
+            for (double a : tb.x) {
+                if (a > -kHalf && a < 0) sn.push_back(a);
+                if (a > 0 && a < kHalf) sp.push_back(a);
+            }
+            std::sort(sn.begin(), sn.end(), std::greater<>()); // 0, ..., just above -90: -180 .. just below -90
+            std::sort(sp.begin(), sp.end(), std::greater<>()); // just below 90, ..., 0: just above 90 .. 180
+            std::vector<double> x, y;
+            for (double a : sn) { x.push_back(-2 * kHalf - a); y.push_back(sgn * src.eval(a)); }
+            x.insert(x.end(), tb.x.begin(), tb.x.end());
+            y.insert(y.end(), tb.y.begin(), tb.y.end());
+            for (double a : sp) { x.push_back(2 * kHalf - a); y.push_back(sgn * src.eval(a)); }
             tb.x = x;
             tb.y = y;
         }
