@@ -530,12 +530,19 @@ void readLiftoff(Elem& e, ModelDesc& m) {
     d.kVelocity = e.quantity("k_velocity", dim(0, -1, 1, 1), d.kVelocity);
     d.kVelocityIntegral = e.quantity("k_velocity_integral", dim(0, -1, 0, 1), d.kVelocityIntegral);
     d.attitudeRefLimit = e.quantity("attitude_ref_limit", kAngle, d.attitudeRefLimit);
-    for (double v : {d.groundIdleTime, d.hoverSettleTime, d.kHeight, d.kClimbRate, d.kHeightIntegral, d.kTrimAttitude,
-                     d.kTrimHeading, d.kVelocity, d.kVelocityIntegral})
-        if (v < 0) e.fail("times and gains must not be negative");
-    for (double v : {d.maxRunupTime, d.speedTolerance, d.speedSettleTime, d.collectiveRate, d.liftoffRise, d.hoverHeight,
-                     d.climbRate, d.hoverDuration, d.pilotInterval, d.attitudeRefLimit})
-        if (v <= 0) e.fail("run-up time and tolerance, rates, heights, durations, pilot interval and limit must be positive");
+    const std::pair<const char*, double> nonNegative[] = {
+        {"ground_idle_time", d.groundIdleTime}, {"hover_settle_time", d.hoverSettleTime}, {"k_height", d.kHeight},
+        {"k_climb_rate", d.kClimbRate}, {"k_height_integral", d.kHeightIntegral}, {"k_trim_attitude", d.kTrimAttitude},
+        {"k_trim_heading", d.kTrimHeading}, {"k_velocity", d.kVelocity}, {"k_velocity_integral", d.kVelocityIntegral}};
+    for (const auto& [n, v] : nonNegative)
+        if (v < 0) e.fail(std::string("<") + n + "> must not be negative");
+    const std::pair<const char*, double> positive[] = {
+        {"max_runup_time", d.maxRunupTime}, {"speed_tolerance", d.speedTolerance}, {"speed_settle_time", d.speedSettleTime},
+        {"collective_rate", d.collectiveRate}, {"liftoff_rise", d.liftoffRise}, {"hover_height", d.hoverHeight},
+        {"climb_rate", d.climbRate}, {"hover_duration", d.hoverDuration}, {"pilot_interval", d.pilotInterval},
+        {"attitude_ref_limit", d.attitudeRefLimit}};
+    for (const auto& [n, v] : positive)
+        if (v <= 0) e.fail(std::string("<") + n + "> must be positive");
     e.finish();
 }
 

@@ -1,0 +1,13 @@
+<!-- expect: line=9 element=dynamic_pressure_ratio text="variable" -->
+<rotorsim name="bad" version="1">
+  <part name="fuselage" parent="ground">
+    <joint type="free"/>
+    <mass value="1000"/><inertia value="100 100 100"/>
+    <aero_body name="tp"><location value="-5 0 0" unit="m"/><reference_area value="2" unit="m^2"/>
+      <table coefficient="lift" variable="alpha" file="../../models/uh60_aero_stab_h.csv" x_unit="deg" y_column="3"/>
+      <interference>
+        <dynamic_pressure_ratio variable="gamma" file="../../models/uh60_stab_h_press_loss.csv" x_unit="deg"/>
+      </interference>
+    </aero_body>
+  </part>
+</rotorsim>
