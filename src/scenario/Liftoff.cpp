@@ -79,9 +79,11 @@ LiftoffResult runLiftoff(Simulation& sim) {
     sim.setControl("fcs.heading_hold", 1);
     double col = 0, lat = sim.getControl("fcs.lateral"), lon = sim.getControl("fcs.longitudinal"),
            ped = sim.getControl("fcs.pedal");
+    double atFull = 0; // time spent at full collective
     while (rd.height() < h0 + d.liftoffRise) {
-        if (col >= 1)
-            throw UsageError(m.sourceFile + ": lift-off scenario: no lift-off at full collective (main thrust " +
+        atFull = col >= 1 ? atFull + dtp : 0;
+        if (atFull > 5)
+            throw UsageError(m.sourceFile + ": lift-off scenario: no lift-off after 5 s at full collective (main thrust " +
                              std::to_string(rd.ch(main + "_thrust_N")) + " N, weight " + std::to_string(res.weight) + " N)");
         col = std::min(1.0, col + d.collectiveRate * dtp);
         sim.setControl("fcs.collective", col);
