@@ -63,6 +63,23 @@ void checkLiftoff(const std::string& file) {
 TEST(Liftoff, Uh60aStartsLiftsOffAndHovers) { checkLiftoff("uh60a.xml"); }
 TEST(Liftoff, Bo105StartsLiftsOffAndHovers) { checkLiftoff("bo105.xml"); }
 
+// Too heavy to fly: the pilot gives up after 5 s at full collective with a message that names
+// the thrust and the weight, instead of running forever or reporting a hover.
+TEST(Liftoff, TooHeavyAircraftStopsWithAClearError) {
+    auto model = rotorsim::loadModel(kDir + "/models/bo105.xml");
+    model.parts[0].mass.mass *= 3;
+    rotorsim::Simulation sim(model);
+    try {
+        rotorsim::runLiftoff(sim);
+        FAIL() << "lifted off at three times the weight";
+    } catch (const rotorsim::UsageError& e) {
+        const std::string w = e.what();
+        std::printf("[ measured ] %s\n", w.c_str());
+        EXPECT_NE(w.find("no lift-off"), std::string::npos);
+        EXPECT_NE(w.find("weight"), std::string::npos);
+    }
+}
+
 TEST(Liftoff, ModelWithoutFlightControlsIsRefused) {
     const auto model = rotorsim::loadModel(kDir + "/models/uh60a_articulated.xml");
     rotorsim::Simulation sim(model);
