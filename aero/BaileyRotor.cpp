@@ -93,15 +93,19 @@ BaileyResult solveBailey(const BaileyRotorParams& p, const BaileyInputs& in) {
     const double c0 = calcBaileyAtInflow(p, in, 0).CT;
     const double c1 = calcBaileyAtInflow(p, in, 1).CT - c0;
     const double lc = in.lambdaClimb;
-    // Fast path: Newton on the combined equation 2 x sqrt(mu^2 + (lc + x)^2) = CT(lc + x).
+    // Glauert's equation with the thrust, for the induced inflow x: h(x) = 2 x sqrt(mu^2 + (lc + x)^2) - CT(lc + x)
+    auto h = [&](double x) {
+        const double lam = lc + x;
+        return 2 * x * std::sqrt(in.mu * in.mu + lam * lam) - (c0 + c1 * lam);
+    };
+    // Fast path: Newton on h
     {
         double x = std::sqrt(std::max(std::fabs(c0 + c1 * lc), 1e-8) / 2) * (c0 + c1 * lc < 0 ? -1 : 1);
         bool ok = false;
         for (int it = 0; it < 40; ++it) {
             const double lam = lc + x, w = std::sqrt(in.mu * in.mu + lam * lam);
-            const double h = 2 * x * w - (c0 + c1 * lam);
             const double dh = 2 * w + 2 * x * lam / std::max(w, 1e-300) - c1;
-            const double step = h / dh;
+            const double step = h(x) / dh;
             x -= step;
             if (std::fabs(step) < 1e-14 * std::max(1.0, std::fabs(x))) { ok = true; break; }
         }
@@ -113,10 +117,6 @@ BaileyResult solveBailey(const BaileyRotorParams& p, const BaileyInputs& in) {
     // several), else (inside the vortex-ring state no root is consistent with the branch rule: the
     // branch switches between the thrust levels) the largest in magnitude, continuous with the
     // normal working state. Glauert's equation holds at the returned inflow in every case.
-    auto h = [&](double x) {
-        const double lam = lc + x;
-        return 2 * x * std::sqrt(in.mu * in.mu + lam * lam) - (c0 + c1 * lam);
-    };
     double X = 2 * (std::fabs(lc) + std::fabs(c1) + std::sqrt(std::fabs(c0) + std::fabs(c1 * lc)) + 0.01);
     for (int attempt = 0; attempt < 8; ++attempt, X *= 4) {
         const int n = 400;

@@ -51,7 +51,7 @@ TEST(Cli, BenchPrintsJson) {
 TEST(Cli, DivergenceStopsWithTimeAndVariableAndKeepsCsv) {
     const std::string out = tmp("rotorsim_cli_div.csv");
     fs::remove(out);
-    // the elastic rotor at 16x its stable step
+    // the elastic rotor at 6.4x its step (0.625 ms; RK4 diverges from 1 ms)
     const auto r = rt::runCommand(cli() + " run " + rt::sourcePath("models/bo105_hingeless.xml") +
                                   " --dt 0.004 --duration 2 --output-interval 0 --out " + out);
     EXPECT_EQ(r.exitCode, 3) << r.out;

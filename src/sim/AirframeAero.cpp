@@ -69,12 +69,10 @@ std::pair<SimTK::Vec3, SimTK::Vec3> calcAeroBodyLoads(const Assembly& a, const A
                                                       aero::BodyAeroLoads* out) {
     const auto& mb = a.matter.getMobilizedBody(b.body);
     const Rotation R_GS = mb.getBodyRotation(s) * b.X_BS.R();
-    const auto& atm = a.getModel().atmosphere;
     SimTK::Vec3 wind = a.calcWind();
     if (b.washRotor >= 0) wind += calcRotorWash(a, b, s);
     const SimTK::Vec3 vRel = ~R_GS * (mb.findStationVelocityInGround(s, b.X_BS.p()) - wind);
-    const double rho = aero::calcIsa(atm.altitude, atm.temperatureOffset).density;
-    const aero::BodyAeroLoads L = b.model.calc(vRel[0], vRel[1], vRel[2], rho);
+    const aero::BodyAeroLoads L = b.model.calc(vRel[0], vRel[1], vRel[2], b.rho);
     if (out) *out = L;
     return {R_GS * SimTK::Vec3(L.force[0], L.force[1], L.force[2]), R_GS * SimTK::Vec3(L.moment[0], L.moment[1], L.moment[2])};
 }
@@ -106,6 +104,7 @@ void addAirframeAerodynamics(Assembly& a) {
             auto rt = std::make_shared<AeroBodyRuntime>(AeroBodyRuntime{
                 d.name, aero::BodyAero(tables, d.area, d.length, inter), a.parts[i].mobod,
                 Transform(rotationXYZ(d.orientation), SimTK::Vec3(d.location.x, d.location.y, d.location.z)), d.wash, -1});
+            rt->rho = aero::calcIsa(model.atmosphere.altitude, model.atmosphere.temperatureOffset).density;
             if (!d.wash.rotor.empty()) {
                 for (size_t k = 0; k < a.rotors.size(); ++k)
                     if (a.rotors[k].desc.name == d.wash.rotor) rt->washRotor = static_cast<int>(k);

@@ -51,8 +51,7 @@ BaileyLoadsNow calcBaileyLoads(const Assembly& a, const BaileyRuntime& b, const 
     SimTK::Vec3 wind = a.calcWind();
     if (b.washRotor >= 0) wind += calcRotorWashAt(a, d.wash, b.washRotor, X_GH.p(), s);
     const SimTK::Vec3 vAir = ~X_GH.R() * (wind - mb.findStationVelocityInGround(s, b.X_BH.p())); // hub axes
-    const auto& atm = a.getModel().atmosphere;
-    L.rho = aero::calcIsa(atm.altitude, atm.temperatureOffset).density;
+    L.rho = b.rho;
     if (L.omega <= 1e-3 * d.speed) return L; // at rest: no rotor loads (the blades' own drag is not modelled)
     // a counter-clockwise frame (y mirrored for a clockwise rotor): azimuth runs with the rotation
     const double vx = vAir[0], vy = dir * vAir[1], vz = vAir[2];
@@ -91,6 +90,8 @@ BaileyLoadsNow calcBaileyLoads(const Assembly& a, const BaileyRuntime& b, const 
     const SimTK::Vec3 Mc(mxw * c - myw * sn, mxw * sn + myw * c, -L.torque);
     const SimTK::Vec3 F_H(Fc[0], dir * Fc[1], Fc[2]);
     const SimTK::Vec3 M_H = dir > 0 ? Mc : SimTK::Vec3(-Mc[0], Mc[1], -Mc[2]); // mirror of an axial vector
+    L.hubRoll = M_H[0];
+    L.hubPitch = M_H[1];
     L.force_G = X_GH.R() * F_H;
     L.moment_G = X_GH.R() * M_H;
     return L;
@@ -127,6 +128,8 @@ void addBaileyRotors(Assembly& a) {
             throw ModelError(d.sourceFile, d.sourceLine, "rotor_wash",
                              "rotor_wash names '" + d.wash.rotor + "', which is not a rotor with <aerodynamics>");
         b->theta0 = d.collective;
+        const auto& atm = model.atmosphere;
+        b->rho = aero::calcIsa(atm.altitude, atm.temperatureOffset).density;
         a.bailey.push_back(b);
     }
     if (!a.bailey.empty()) Force::Custom(a.forces, new BaileyForce(&a));

@@ -680,10 +680,8 @@ RotorLoads Simulation::getRotorLoads(const std::string& rotor) const {
         out.CT = L.CT; out.CQ = L.CQ; out.CP = L.CQ; out.CH = L.CH; out.CY = L.CY;
         out.mu = L.mu; out.lambdaClimb = L.lambdaClimb; out.lambda0 = L.lambdaInduced; out.omega = L.omega;
         out.psiDownwind = L.psiDownwind;
-        // centre hinge: the hub carries the force and the spring moment (in hub axes)
-        const double Kb = b->desc.flapSpring * b->desc.blades / 2;
-        out.hubRoll = Kb * L.beta1s;
-        out.hubPitch = -Kb * L.beta1c;
+        out.hubRoll = L.hubRoll; // centre hinge: the hub carries the force and the spring moment
+        out.hubPitch = L.hubPitch;
         out.hubForceZ = L.thrust;
         return out;
     }
