@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace rotorsim::aero {
@@ -46,6 +47,12 @@ TableAirfoil::TableAirfoil(std::vector<double> alpha, std::vector<double> mach, 
 }
 
 SectionCoefficients TableAirfoil::calc(double alpha, double mach) const {
+    // A non-finite angle or Mach number (a diverging state) gives non-finite coefficients, which the
+    // simulation's divergence check reports; it must never index outside the table.
+    if (!std::isfinite(alpha) || std::isnan(mach)) {
+        const double nan = std::numeric_limits<double>::quiet_NaN();
+        return {nan, nan, nan};
+    }
     size_t ia, im;
     double fa, fm;
     bracket(m_alpha, wrapAngle(alpha), ia, fa);

@@ -6,8 +6,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
+#include <limits>
 #include <sstream>
+#include <utility>
 
 namespace {
 
@@ -60,6 +63,21 @@ TEST(Airfoil, ContinuousAcrossMachColumnsAndAcross180) {
     }
     // Mach clamped beyond the last column, not extrapolated
     EXPECT_DOUBLE_EQ(t.calc(0.1, 20.0).cl, t.calc(0.1, d.mach.back()).cl);
+}
+
+// A diverging state reaches the table as NaN or infinity: the lookup must give non-finite
+// coefficients (which the simulation's divergence check reports) and never read outside the table
+// (found by a sweep of the rotor stand: a NaN angle indexed past the last row).
+TEST(Airfoil, NonFiniteInputGivesNonFiniteCoefficients) {
+    const auto t = make(loadTable("sc1095_cr166309.csv"));
+    const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+    for (auto in : {std::pair{nan, 0.3}, std::pair{inf, 0.3}, std::pair{-inf, 0.3}, std::pair{0.1, nan}}) {
+        const auto c = t.calc(in.first, in.second);
+        EXPECT_FALSE(std::isfinite(c.cl));
+        EXPECT_FALSE(std::isfinite(c.cd));
+    }
+    // an infinite Mach number is clamped like any other beyond the last column
+    EXPECT_TRUE(std::isfinite(t.calc(0.1, inf).cl));
 }
 
 TEST(Airfoil, EquationForm) {

@@ -16,6 +16,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 
@@ -177,3 +178,40 @@ TEST(RotorClosedForm, ForwardFlightFlappingAgainstClassicalAllHarmonics) {
 }
 
 } // namespace
+
+// Mirror symmetry (an oracle independent of the closed forms): with a symmetric airfoil, no
+// gravity and no twist, reflecting the flow through the disc plane turns the rotor at collective
+// theta and shaft angle a into the rotor at -theta and -a: CT and the flapping change sign, CQ does
+// not. Checked for every inflow model, in axial flow both ways (climb, and the wake going up through
+// the disc) and in oblique flow (the Mangler-Squire disc angle, the Pitt-Peters wake skew and the
+// annulus states all see the through-flow reversed). Tolerance: the periodicity test of the stand
+// (1e-6 relative change of CT between revolutions) allows a few 1e-6; 1e-4 relative.
+TEST(RotorClosedForm, MirrorSymmetryThroughTheDiscEveryInflowModel) {
+    constexpr double kMirrorTol = 1e-4;
+    using rotorsim::InflowModel;
+    for (auto inflow : {InflowModel::Uniform, InflowModel::ManglerSquire, InflowModel::PittPeters, InflowModel::Annulus}) {
+        for (double shaftDeg : {90.0, 60.0}) {
+            auto run = [&](double thetaDeg, double shaft) {
+                auto m = rotorsim::loadModelFromString(rotorModel(true), "closed_form.xml");
+                rotorsim::RotorTestOptions o;
+                o.collective = thetaDeg * rt::kPi / 180;
+                o.shaftAngle = shaft * rt::kPi / 180;
+                o.windSpeed = 0.1 * kOmega * kR;
+                o.inflow = static_cast<int>(inflow);
+                o.tolerance = 1e-6;
+                auto r = rotorsim::runRotorTest(m, o);
+                EXPECT_TRUE(r.converged) << "inflow " << int(inflow) << " shaft " << shaft;
+                return r;
+            };
+            const auto a = run(6, shaftDeg), b = run(-6, -shaftDeg);
+            std::printf("[ measured ] inflow %d, shaft %+.0f deg: CT %.6g / %.6g, CQ %.6g / %.6g, beta1c %.5f / %.5f\n",
+                        int(inflow), shaftDeg, a.CT, b.CT, a.CQ, b.CQ, a.beta1c, b.beta1c);
+            ASSERT_TRUE(std::isfinite(a.CT) && std::isfinite(b.CT));
+            EXPECT_NEAR(b.CT, -a.CT, kMirrorTol * std::fabs(a.CT)) << "inflow " << int(inflow) << " shaft " << shaftDeg;
+            EXPECT_NEAR(b.CQ, a.CQ, kMirrorTol * std::fabs(a.CQ)) << "inflow " << int(inflow) << " shaft " << shaftDeg;
+            EXPECT_NEAR(b.beta0, -a.beta0, kMirrorTol * std::fabs(a.beta0) + 1e-7);
+            EXPECT_NEAR(b.beta1c, -a.beta1c, kMirrorTol * std::fabs(a.beta1c) + 1e-7);
+            EXPECT_NEAR(b.beta1s, -a.beta1s, kMirrorTol * std::fabs(a.beta1s) + 1e-7);
+        }
+    }
+}

@@ -284,7 +284,11 @@ RotorLoadsNow calcRotorAero(const Assembly& a, const RotorRuntime& rt, const Sta
     L.lambda0 = lam0;
     L.lambdaS = lamS;
     L.lambdaC = lamC;
-    const double alphaDisc = std::atan2(L.lambdaClimb + lam0, L.mu); // 90 deg in hover
+    // Disc angle of the resultant flow for the Mangler-Squire shape: 90 deg in hover and in any axial
+    // flow (the distribution is then axisymmetric); the magnitude of the through-flow is used, so a
+    // rotor whose wake goes up through the disc (negative thrust, windmill state) gets the mirror of
+    // the downward case instead of the singular K = (1 - sin a)/(1 + sin a) at a = -90 deg.
+    const double alphaDisc = L.mu > 1e-9 ? std::atan2(std::fabs(L.lambdaClimb + lam0), L.mu) : 0.5 * kPi;
     // ground effect on the induced velocity seen at the blades
     L.height = a.getModel().atmosphere.groundLevel - X_GS.p()[2];
     if (ar.desc.groundEffect && L.height > 0) {
