@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 namespace fs = std::filesystem;
 
@@ -81,6 +82,33 @@ TEST(Cli, MissingFileAndBadOptions) {
     EXPECT_EQ(r.exitCode, 2) << r.out;
     r = rt::runCommand(cli() + " frobnicate");
     EXPECT_EQ(r.exitCode, 2) << r.out;
+}
+
+// The rotor stand needs a positive rotor speed: a zero or negative --rpm, or a model whose rotor has
+// no rated speed and no --rpm, stops with a message instead of running a still rotor to NaN flapping.
+TEST(Cli, RotorStandNeedsAPositiveSpeed) {
+    const std::string ct = rt::sourcePath("models/caradonna_tung.xml");
+    for (const char* rpm : {"0", "-3"}) {
+        const auto r = rt::runCommand(cli() + " rotor " + ct + " --collective-deg 8 --rpm " + rpm);
+        EXPECT_EQ(r.exitCode, 2) << r.out;
+        EXPECT_NE(r.out.find("--rpm must be a positive rotor speed"), std::string::npos) << r.out;
+    }
+    std::ifstream in(ct);
+    std::string xml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string from = R"(<speed value="1250" unit="rpm"/>)";
+    ASSERT_NE(xml.find(from), std::string::npos);
+    xml.replace(xml.find(from), from.size(), R"(<speed value="0" unit="rpm"/>)");
+    const std::string still = tmp("rotorsim_still_rotor.xml");
+    {
+        std::ofstream out(still);
+        out << xml;
+    }
+    fs::copy_file(rt::sourcePath("models/naca0012_tn3361.csv"), tmp("naca0012_tn3361.csv"),
+                  fs::copy_options::overwrite_existing);
+    const auto r = rt::runCommand(cli() + " rotor " + still + " --collective-deg 8");
+    EXPECT_EQ(r.exitCode, 2) << r.out;
+    EXPECT_NE(r.out.find("has no rated speed"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find(still), std::string::npos) << r.out;
 }
 
 } // namespace

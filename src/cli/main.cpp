@@ -138,6 +138,8 @@ int main(int argc, char** argv) {
             o.collective = coll * kDeg;
             o.cyclicSine = cycS * kDeg;
             o.cyclicCosine = cycC * kDeg;
+            if (rotor->count("--rpm") && !(rpm > 0))
+                throw rotorsim::UsageError("--rpm must be a positive rotor speed, got " + std::to_string(rpm));
             o.rotorSpeed = rpm > 0 ? rpm * 2 * 3.14159265358979323846 / 60 : -1;
             o.windSpeed = speed;
             o.shaftAngle = shaft * kDeg;

@@ -129,6 +129,7 @@ void readSpring(Elem& e, HingeSpring& s) {
         s.stopDamping = st->quantity("damping", kRotDamping, 0.0);
         if (s.lowerStop >= s.upperStop) st->fail("lower stop must be below the upper stop");
         if (s.stopStiffness <= 0) st->fail("stop stiffness must be positive");
+        if (s.stopDamping < 0) st->fail("stop damping must not be negative");
         st->finish();
     }
     if (s.stiffness < 0) e.fail("stiffness must not be negative");
@@ -165,6 +166,8 @@ void readEngines(Elem& d, EngineSystemDesc& es) {
     es.governorCollectiveGain = d.quantity("governor_collective_gain", kPerAngle, 0.0);
     es.governorCollectiveReference = d.quantity("governor_collective_reference", kAngle, 0.0);
     if (es.governorCollectiveGain < 0) d.fail("governor_collective_gain must not be negative");
+    if (es.accessoryTorque < 0) d.fail("accessory_torque (a load on the drive train) must not be negative");
+    if (es.governorKp < 0 || es.governorKi < 0) d.fail("governor_kp and governor_ki must not be negative");
     es.flightIdleWf = d.quantity("flight_idle_fuel", kDimless, 0.3);
     const std::string mode = d.choice("engine_mode", {"ground_idle", "flight_idle", "flight"}, std::string("flight"));
     es.mode = mode == "ground_idle" ? 0 : mode == "flight_idle" ? 1 : 2;
@@ -504,6 +507,7 @@ void readSimulation(Elem& e, ModelDesc& model) {
     }
     if (s.dt <= 0) e.fail("dt must be positive");
     if (s.duration < 0) e.fail("duration must not be negative");
+    if (s.outputInterval < 0) e.fail("output_interval must not be negative (0 = every step)");
     e.finish();
 }
 
@@ -584,6 +588,7 @@ void readFlightControls(Elem& e, ModelDesc& m) {
         f.ktheta = s->quantity("ktheta", kDimless, 0.0);
         f.kpsi = s->quantity("kpsi", kDimless, 0.0);
         f.authority = s->quantity("authority", kAngle, 1e9);
+        if (!(f.authority > 0)) s->fail("authority (the SAS's share of blade pitch) must be positive");
         s->finish();
     }
     if (auto c = e.child("cas")) {

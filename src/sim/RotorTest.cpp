@@ -52,6 +52,10 @@ RotorTestResult runRotorTest(const ModelDesc& model, const RotorTestOptions& o) 
     RotorDesc r = *rotor;
     r.drive.mode = DriveMode::PrescribedSpeed;
     r.speed = o.rotorSpeed > 0 ? o.rotorSpeed : rotor->speed;
+    if (!(r.speed > 0))
+        throw UsageError("rotor test stand: rotor '" + rotor->name + "' of " + model.sourceFile +
+                         " has no rated speed (" + std::to_string(rotor->speed) +
+                         " rad/s); the stand needs a positive speed (--rpm)");
     r.controls = {o.collective, o.cyclicSine, o.cyclicCosine};
     r.feathering = FeatheringMode::Constraint; // pitch exactly as commanded
     if (o.inflow >= 0) r.aero.inflow = static_cast<InflowModel>(o.inflow);
