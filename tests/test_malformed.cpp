@@ -76,4 +76,54 @@ TEST(Malformed, CliPrintsOneLineAndExitsOneOrTwo) {
     }
 }
 
+// A bad row in an airfoil table is reported at its line in the CSV file, with the model element
+// that referenced the table: too many columns, a non-finite number, an (alpha, Mach) point given
+// twice (all found by mutating models/naca0012_tn3361.csv; before, the first two were accepted or
+// misreported as an empty cell and a repeated point silently replaced the earlier one).
+TEST(Malformed, AirfoilTableRowsNamedByTheirCsvLine) {
+    const fs::path dir = fs::temp_directory_path() / "rotorsim_bad_airfoil";
+    fs::create_directories(dir);
+    std::ifstream in(rt::sourcePath("models/naca0012_tn3361.csv"));
+    std::vector<std::string> lines;
+    for (std::string l; std::getline(in, l);) lines.push_back(l);
+    size_t row5 = 0;
+    while (row5 < lines.size() && lines[row5].rfind("5,0,", 0) != 0) ++row5;
+    ASSERT_LT(row5, lines.size());
+    const std::string model = R"(<rotorsim name="a" version="1"><part name="f" parent="ground"><joint type="ground"/></part>
+      <rotor name="m" parent="f" blades="2" direction="ccw"><location value="0 0 0"/><radius value="5"/><speed value="30"/>
+        <hub><mass value="1"/><polar_inertia value="1"/></hub><hinge type="feather"><offset value="0.2"/></hinge>
+        <blade><mass value="10"/><first_moment value="24"/><inertia value="80"/><torsion_inertia value="0.1"/></blade>
+        <aerodynamics><airfoil name="x" file="bad.csv" alpha_unit="deg"/><chord value="0.3"/></aerodynamics>
+      </rotor></rotorsim>)";
+    {
+        std::ofstream(dir / "m.xml") << model;
+    }
+    struct Case {
+        std::string row, text;
+        bool duplicate;
+    };
+    for (const Case& c : {Case{"5,0,0.5384,0.0093,0,7", "has 6 columns, expected 5", false},
+                          Case{"5,0,nan,0.0093,0", "'nan' is not a finite number", false},
+                          Case{"5,0,1e400,0.0093,0", "'1e400' is not a finite number", false},
+                          Case{lines[row5 - 1], "is given twice (also on line " + std::to_string(row5) + ")", true}}) {
+        SCOPED_TRACE(c.row);
+        {
+            std::ofstream out(dir / "bad.csv");
+            for (size_t i = 0; i < lines.size(); ++i) out << (i == row5 ? c.row : lines[i]) << "\n";
+        }
+        try {
+            rotorsim::loadModel((dir / "m.xml").string());
+            ADD_FAILURE() << "loaded without error";
+        } catch (const rotorsim::ModelError& e) {
+            const std::string w = e.what();
+            EXPECT_EQ(e.getLine(), static_cast<int>(row5 + 1)) << w;
+            EXPECT_EQ(e.getElement(), "airfoil") << w;
+            EXPECT_NE(w.find("bad.csv"), std::string::npos) << w;
+            EXPECT_NE(w.find("m.xml:5"), std::string::npos) << w;
+            EXPECT_NE(w.find(c.text), std::string::npos) << w;
+        }
+    }
+    fs::remove_all(dir);
+}
+
 } // namespace

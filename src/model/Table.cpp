@@ -4,6 +4,7 @@
 #include "rotorsim/Model.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <limits>
@@ -22,7 +23,7 @@ double Table1::eval(double xq) const {
 }
 
 std::vector<std::vector<double>> readCsv(const std::string& path, const std::string& refFile,
-                                         int refLine, const std::string& refElement) {
+                                         int refLine, const std::string& refElement, std::vector<int>* rowLines) {
     std::ifstream in(path);
     if (!in)
         throw ModelError(refFile, refLine, refElement, "cannot open table file '" + path + "'");
@@ -50,9 +51,14 @@ std::vector<std::vector<double>> readCsv(const std::string& path, const std::str
                 throw ModelError(path, lineNo, refElement,
                                  "non-numeric cell '" + cell + "' (table referenced from " +
                                      refFile + ":" + std::to_string(refLine) + ")");
+            if (!std::isfinite(v))
+                throw ModelError(path, lineNo, refElement,
+                                 "cell '" + cell + "' is not a finite number (table referenced from " +
+                                     refFile + ":" + std::to_string(refLine) + ")");
             row.push_back(v);
         }
         rows.push_back(row);
+        if (rowLines) rowLines->push_back(lineNo);
     }
     if (rows.empty())
         throw ModelError(refFile, refLine, refElement, "table file '" + path + "' has no rows");

@@ -7,6 +7,7 @@
 #include <functional>
 #include <cmath>
 #include <map>
+#include <utility>
 
 namespace rotorsim::xml {
 
@@ -25,15 +26,29 @@ AirfoilDesc readAirfoilTable(Elem& e, const std::string& name) {
         if (p.dim != kAngle) e.fail("alpha_unit '" + *u + "' is " + describe(p.dim) + ", expected an angle");
         sa = p.scale;
     }
-    auto rows = readCsv(e.resolvePath(file), e.ctx().file, e.line(), e.name());
+    const std::string path = e.resolvePath(file);
+    std::vector<int> lines;
+    auto rows = readCsv(path, e.ctx().file, e.line(), e.name(), &lines);
     AirfoilDesc a;
     a.name = name;
     a.table = true;
     std::map<double, std::map<double, std::array<double, 3>>> grid; // mach -> alpha -> coefficients
-    for (auto& r : rows) {
-        if (r.size() < 5) e.fail("airfoil table '" + file + "' needs 5 columns: alpha, Mach, cl, cd, cm");
+    std::map<std::pair<double, double>, int> seen;                  // (mach, alpha) -> CSV line
+    const std::string ref = " (table referenced from " + e.ctx().file + ":" + std::to_string(e.line()) + ")";
+    for (size_t i = 0; i < rows.size(); ++i) {
+        const auto& r = rows[i];
+        if (r.size() != 5)
+            throw ModelError(path, lines[i], e.name(),
+                             "airfoil table row has " + std::to_string(r.size()) +
+                                 " columns, expected 5: alpha, Mach, cl, cd, cm" + ref);
         for (int k = 0; k < 5; ++k)
-            if (!std::isfinite(r[k])) e.fail("airfoil table '" + file + "' has an empty cell");
+            if (!std::isfinite(r[k])) throw ModelError(path, lines[i], e.name(), "airfoil table row has an empty cell" + ref);
+        const auto key = std::make_pair(r[1], r[0] * sa);
+        if (auto it = seen.find(key); it != seen.end())
+            throw ModelError(path, lines[i], e.name(),
+                             "alpha " + std::to_string(r[0]) + " at Mach " + std::to_string(r[1]) +
+                                 " is given twice (also on line " + std::to_string(it->second) + ")" + ref);
+        seen[key] = lines[i];
         grid[r[1]][r[0] * sa] = {r[2], r[3], r[4]};
     }
     const auto& first = grid.begin()->second;
@@ -92,6 +107,9 @@ void readAero(Elem& e, RotorAeroDesc& a) {
             d.cm0 = af.quantity("cm0", kDimless, 0.0);
             d.flatPlateCd = af.quantity("flat_plate_cd", kDimless, 2.0);
             if (d.clMax <= 0) af.fail("cl_max must be positive");
+            if (!(d.liftSlope > 0)) af.fail("lift_slope must be positive");
+            if (d.cd0 < 0) af.fail("cd0 (profile drag at zero lift) must not be negative");
+            if (d.flatPlateCd < 0) af.fail("flat_plate_cd must not be negative");
         }
         for (auto& other : a.airfoils)
             if (other.name == name) af.fail("duplicate airfoil name '" + name + "'");
