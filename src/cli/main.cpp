@@ -90,7 +90,7 @@ int main(int argc, char** argv) {
     bool gravityOn = false;
     rotor->add_option("model", model, "model file (XML)")->required();
     rotor->add_option("--rotor", rotorName, "rotor name (default: the first with <aerodynamics>)");
-    rotor->add_option("--collective-deg", coll, "collective pitch theta0 [deg]")->required();
+    rotor->add_option("--collective-deg", coll, "collective pitch theta0 [deg], where the twist table is zero (the root for a twist table starting at 0)")->required();
     rotor->add_option("--cyclic-s-deg", cycS, "theta1s [deg]");
     rotor->add_option("--cyclic-c-deg", cycC, "theta1c [deg]");
     rotor->add_option("--rpm", rpm, "rotor speed [rpm] (default: rated)");
