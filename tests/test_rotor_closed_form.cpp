@@ -102,6 +102,45 @@ TEST(RotorClosedForm, HoverConingFromLockNumber) {
     EXPECT_NEAR(r.beta0 / expected, 1, kConingTol);
 }
 
+// Several airfoils per blade, placed by <span>: two linear sections with different lift slopes
+// (a = 5.73 inboard of r1 = 0.6, 4.0 outboard, and the other way round). Closed form of uniform
+// inflow integrated piecewise: CT = (sigma/2) [a1 (theta r1^3/3 - lambda r1^2/2)
+// + a2 (theta (1 - r1^3)/3 - lambda (1 - r1^2)/2)], lambda = sqrt(CT/2). The span boundary is a
+// station edge (40 uniform stations), so no station straddles it. Tolerance: the 1 % of the
+// single-airfoil hover check.
+TEST(RotorClosedForm, HoverThrustWithTwoAirfoilsBySpan) {
+    constexpr double kR1 = 0.6, kA2 = 4.0, kTheta = 8.0;
+    for (bool swap : {false, true}) {
+        const double aIn = swap ? kA2 : kA, aOut = swap ? kA : kA2;
+        std::string xml = rotorModel(false);
+        const std::string one = R"(<airfoil name="lin" form="equation"><lift_slope value=")";
+        const size_t i = xml.find(one), j = xml.find("</airfoil>", i);
+        ASSERT_NE(i, std::string::npos);
+        std::ostringstream af;
+        af << R"(<airfoil name="in" form="equation"><lift_slope value=")" << aIn << R"("/><cd0 value=")" << kCd0
+           << R"("/></airfoil><airfoil name="out" form="equation"><lift_slope value=")" << aOut << R"("/><cd0 value=")"
+           << kCd0 << R"("/></airfoil><span airfoil="out"><from value=")" << kR1
+           << R"("/><to value="1"/></span><span airfoil="in"><from value="0"/><to value=")" << kR1 << R"("/></span>)";
+        xml.replace(i, j + std::string("</airfoil>").size() - i, af.str());
+        auto m = rotorsim::loadModelFromString(xml, "two_airfoils.xml");
+        rotorsim::RotorTestOptions o;
+        o.collective = kTheta * rt::kPi / 180;
+        o.tolerance = 1e-6;
+        const auto r = rotorsim::runRotorTest(m, o);
+        ASSERT_TRUE(r.converged);
+        const double th = kTheta * rt::kPi / 180, s = sigma(), r1 = kR1;
+        double CT = 0.005;
+        for (int k = 0; k < 200; ++k) {
+            const double lam = std::sqrt(CT / 2);
+            CT = 0.5 * s * (aIn * (th * r1 * r1 * r1 / 3 - lam * r1 * r1 / 2) +
+                            aOut * (th * (1 - r1 * r1 * r1) / 3 - lam * (1 - r1 * r1) / 2));
+        }
+        std::printf("[ measured ] two airfoils (a %.2f inboard, %.2f outboard of r/R %.1f), theta %.0f deg: CT %.6f vs %.6f (%+.3f %%)\n",
+                    aIn, aOut, kR1, kTheta, r.CT, CT, 100 * (r.CT / CT - 1));
+        EXPECT_NEAR(r.CT / CT, 1, kCtTol);
+    }
+}
+
 // The closed forms are small-angle, first-harmonic results: checked where those
 // assumptions hold (theta = 3 deg, so beta stays below 2 deg).
 TEST(RotorClosedForm, ForwardFlightFlapping) {

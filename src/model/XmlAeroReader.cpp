@@ -193,11 +193,24 @@ void readAero(Elem& e, RotorAeroDesc& a) {
         if (a.groundEffectLimit <= 0 || a.groundEffectLimit >= 1) ge->fail("limit of (R/4z)^2 must be in (0, 1)");
         ge->finish();
     }
-    // the spans must cover the aerodynamic blade
-    for (double r = a.rootCutout; r <= 1; r += 0.01) {
-        bool covered = false;
-        for (auto& s : a.spans) covered = covered || (r >= s.from - 1e-9 && r <= s.to + 1e-9);
-        if (!covered) e.fail("no <span> covers r/R = " + std::to_string(r));
+    // the spans must cover the aerodynamic blade, root cut-out .. tip, without gaps or overlaps
+    {
+        constexpr double kTol = 1e-9;
+        auto sorted = a.spans;
+        std::sort(sorted.begin(), sorted.end(), [](const auto& x, const auto& y) { return x.from < y.from; });
+        double covered = a.rootCutout;
+        std::string prev;
+        for (const auto& sp : sorted) {
+            if (sp.to <= a.rootCutout + kTol) continue; // entirely inside the cut-out
+            if (sp.from > covered + kTol)
+                e.fail("no <span> covers r/R = " + std::to_string(covered) + " .. " + std::to_string(sp.from));
+            if (sp.from < covered - kTol && !prev.empty())
+                e.fail("<span> '" + prev + "' (to " + std::to_string(covered) + ") and '" + sp.airfoil + "' (from " +
+                       std::to_string(sp.from) + ") overlap: each radius needs exactly one airfoil");
+            covered = std::max(covered, sp.to);
+            prev = sp.airfoil;
+        }
+        if (covered < 1 - kTol) e.fail("no <span> covers r/R = " + std::to_string(covered) + " .. 1");
     }
     e.finish();
 }
