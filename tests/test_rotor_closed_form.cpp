@@ -10,6 +10,7 @@
 //     beta1c = -2 mu (4 theta/3 - lambda) / (1 - mu^2/2)
 //     beta1s = -(4/3) mu beta0 / (1 + mu^2/2)
 #include "TestUtil.h"
+#include "aero/Airfoil.h"
 #include "aero/Inflow.h"
 #include "rotorsim/Model.h"
 #include "rotorsim/RotorTest.h"
@@ -18,7 +19,9 @@
 
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <sstream>
+#include <vector>
 
 namespace {
 
@@ -138,6 +141,151 @@ TEST(RotorClosedForm, HoverThrustWithTwoAirfoilsBySpan) {
         std::printf("[ measured ] two airfoils (a %.2f inboard, %.2f outboard of r/R %.1f), theta %.0f deg: CT %.6f vs %.6f (%+.3f %%)\n",
                     aIn, aOut, kR1, kTheta, r.CT, CT, 100 * (r.CT / CT - 1));
         EXPECT_NEAR(r.CT / CT, 1, kCtTol);
+    }
+}
+
+// Hover thrust of the blade-element sum, written out here independently of the simulation: strips
+// at radii x with widths w (fractions of R), uniform inflow lambda, linear section (a, cd0), untwisted,
+// the exact section geometry: U^2 = x^2 + lambda^2, phi = atan(lambda / x),
+// dCT = (sigma/2) U^2 [a (theta - phi) F cos(phi) - cd0 sin(phi)] w, F Prandtl's factor or 1.
+double stripThrust(const std::vector<double>& x, const std::vector<double>& w, double th, double lam, bool prandtl) {
+    double CT = 0;
+    for (size_t i = 0; i < x.size(); ++i) {
+        const double phi = std::atan(lam / x[i]), U2 = x[i] * x[i] + lam * lam;
+        const double F = prandtl ? (2 / rt::kPi) * std::acos(std::exp(-kBlades * (1 - x[i]) / (2 * x[i] * phi))) : 1.0;
+        CT += 0.5 * sigma() * U2 * (kA * (th - phi) * F * std::cos(phi) - kCd0 * std::sin(phi)) * w[i];
+    }
+    return CT;
+}
+
+void uniformStrips(int n, std::vector<double>& x, std::vector<double>& w) {
+    x.clear();
+    w.clear();
+    for (int i = 0; i < n; ++i) {
+        x.push_back((i + 0.5) / n);
+        w.push_back(1.0 / n);
+    }
+}
+
+// Prandtl's tip loss on the lift, hover, uniform inflow (the simulation's lambda), linear section:
+// (1) the same 40 midpoint strips as the model: checks F and its inflow angle exactly (tolerance
+// 1e-4 relative: the stand's periodicity); (2) 4000 strips: the model's quadrature error against
+// F ~ sqrt(1 - r) at the tip, within the 1 % of the hover closed form.
+TEST(RotorClosedForm, HoverThrustWithPrandtlTipLoss) {
+    constexpr double kSameStripsTol = 1e-4;
+    for (double theta : {4.0, 8.0}) {
+        std::string xml = rotorModel(false);
+        const std::string inflow = R"(<inflow model="uniform"/>)";
+        xml.replace(xml.find(inflow), inflow.size(), R"(<tip_loss model="prandtl"/>)" + inflow);
+        auto m = rotorsim::loadModelFromString(xml, "prandtl.xml");
+        rotorsim::RotorTestOptions o;
+        o.collective = theta * rt::kPi / 180;
+        o.tolerance = 1e-6;
+        const auto r = rotorsim::runRotorTest(m, o);
+        ASSERT_TRUE(r.converged);
+        const double th = theta * rt::kPi / 180, lam = r.lambdaInduced;
+        std::vector<double> x, w;
+        uniformStrips(40, x, w);
+        const double same = stripThrust(x, w, th, lam, true);
+        uniformStrips(4000, x, w);
+        const double fine = stripThrust(x, w, th, lam, true), noLoss = stripThrust(x, w, th, lam, false);
+        std::printf("[ measured ] Prandtl tip loss, theta %.0f deg: CT %.6f vs %.6f on the same strips (%+.4f %%), %.6f on 4000 "
+                    "(%+.3f %%); %.6f without the loss\n",
+                    theta, r.CT, same, 100 * (r.CT / same - 1), fine, 100 * (r.CT / fine - 1), noLoss);
+        EXPECT_NEAR(r.CT / same, 1, kSameStripsTol);
+        EXPECT_NEAR(r.CT / fine, 1, kCtTol);
+    }
+}
+
+// Equal-annulus stations with a separately sized tip element [seed 001]: 9 equal-area annuli from
+// the centre to 0.95 R and a 0.05 R tip element, each station at its area-mid radius sqrt((a^2+b^2)/2).
+// (1) The layout, rebuilt here from that definition, with the strip sum above: tolerance 1e-4
+// relative (the stand's periodicity). (2) The closed form CT = (sigma a/2)(theta/3 - lambda/2), of
+// which the layout is a quadrature: within the 1 % of the hover check.
+TEST(RotorClosedForm, HoverThrustWithEqualAnnulusStations) {
+    constexpr double kSameStripsTol = 1e-4;
+    constexpr int kStations = 10;
+    constexpr double kTip = 0.05;
+    std::string xml = rotorModel(false);
+    const std::string st = R"(<stations count="40"/>)";
+    xml.replace(xml.find(st), st.size(), R"(<stations count="10" distribution="equal_annulus"><tip_width value="0.05"/></stations>)");
+    auto m = rotorsim::loadModelFromString(xml, "annulus_layout.xml");
+    std::vector<double> x, w;
+    const double re = 1 - kTip;
+    double a = 0;
+    for (int i = 1; i < kStations; ++i) {
+        const double b = re * std::sqrt(double(i) / (kStations - 1));
+        x.push_back(std::sqrt(0.5 * (a * a + b * b)));
+        w.push_back(b - a);
+        a = b;
+    }
+    x.push_back(std::sqrt(0.5 * (re * re + 1)));
+    w.push_back(kTip);
+    for (double theta : {6.0, 10.0}) {
+        rotorsim::RotorTestOptions o;
+        o.collective = theta * rt::kPi / 180;
+        o.tolerance = 1e-6;
+        const auto r = rotorsim::runRotorTest(m, o);
+        ASSERT_TRUE(r.converged);
+        const double th = theta * rt::kPi / 180;
+        const double same = stripThrust(x, w, th, r.lambdaInduced, false);
+        double CT = 0.005;
+        for (int i = 0; i < 200; ++i) CT = 0.5 * sigma() * kA * (th / 3 - 0.5 * std::sqrt(CT / 2));
+        std::printf("[ measured ] equal-annulus stations (10, tip 0.05 R), theta %.0f deg: CT %.6f vs %.6f on the same strips "
+                    "(%+.4f %%), closed form %.6f (%+.3f %%)\n",
+                    theta, r.CT, same, 100 * (r.CT / same - 1), CT, 100 * (r.CT / CT - 1));
+        EXPECT_NEAR(r.CT / same, 1, kSameStripsTol);
+        EXPECT_NEAR(r.CT / CT, 1, kCtTol);
+    }
+}
+
+// Local Mach number from the atmosphere's speed of sound: the SC1095 table (Mach columns 0.3 ... 0.8)
+// on the same rotor, hover, ISA sea level and ISA 6000 m + 15 K. The oracle is the strip sum on the
+// model's 40 strips with the table read here at M = U Omega R / a, a = sqrt(1.4 * 287.053 * T),
+// T = 288.15 - 0.0065 h + dT (ISA troposphere, written out, not the library's atmosphere).
+// Tolerance 1e-4 relative (the stand's periodicity); the sea-level Mach used at altitude would be
+// off by more than 20 times that (checked).
+TEST(RotorClosedForm, LocalMachFromTheAtmosphereSpeedOfSound) {
+    constexpr double kSameStripsTol = 1e-4;
+    rotorsim::aero::TableAirfoil* tab = nullptr;
+    std::unique_ptr<rotorsim::aero::TableAirfoil> owned;
+    const double th = 8 * rt::kPi / 180;
+    for (double h : {0.0, 6000.0}) {
+        const double dT = h > 0 ? 15.0 : 0.0;
+        std::string xml = rotorModel(false);
+        const size_t i = xml.find("<airfoil name=\"lin\""), j = xml.find("</airfoil>", i);
+        xml.replace(i, j + 10 - i,
+                    "<airfoil name=\"sc\" file=\"" + rt::sourcePath("models/sc1095_cr166309.csv") + "\" alpha_unit=\"deg\"/>");
+        std::ostringstream atm;
+        atm << "<atmosphere><altitude value=\"" << h << "\"/><temperature_offset value=\"" << dT << "\"/></atmosphere>";
+        xml.replace(xml.find("<part "), 0, atm.str());
+        auto m = rotorsim::loadModelFromString(xml, "mach.xml");
+        if (!tab) {
+            const auto& d = m.rotors[0].aero.airfoils[0];
+            owned = std::make_unique<rotorsim::aero::TableAirfoil>(d.alpha, d.mach, d.cl, d.cd, d.cm, d.name);
+            tab = owned.get();
+        }
+        rotorsim::RotorTestOptions o;
+        o.collective = th;
+        o.tolerance = 1e-6;
+        const auto r = rotorsim::runRotorTest(m, o);
+        ASSERT_TRUE(r.converged);
+        const double a = std::sqrt(1.4 * 287.053 * (288.15 - 0.0065 * h + dT)), aSL = std::sqrt(1.4 * 287.053 * 288.15);
+        auto strips = [&](double soundSpeed) {
+            double CT = 0;
+            for (int k = 0; k < 40; ++k) {
+                const double x = (k + 0.5) / 40, lam = r.lambdaInduced, phi = std::atan(lam / x), U2 = x * x + lam * lam;
+                const auto c = tab->calc(th - phi, std::sqrt(U2) * kOmega * kR / soundSpeed);
+                CT += 0.5 * sigma() * U2 * (c.cl * std::cos(phi) - c.cd * std::sin(phi)) / 40;
+            }
+            return CT;
+        };
+        const double CT = strips(a), CTsl = strips(aSL);
+        std::printf("[ measured ] SC1095 hover at %.0f m ISA%+.0f K (tip Mach %.3f): CT %.6f vs %.6f (%+.5f %%); with the "
+                    "sea-level Mach %.6f\n",
+                    h, dT, kOmega * kR / a, r.CT, CT, 100 * (r.CT / CT - 1), CTsl);
+        EXPECT_NEAR(r.CT / CT, 1, kSameStripsTol);
+        if (h > 0) EXPECT_GT(std::fabs(CTsl / CT - 1), 20 * kSameStripsTol);
     }
 }
 
