@@ -2,6 +2,7 @@
 // continuous across Mach columns and across +/-180 deg; the equation form.
 #include "TestUtil.h"
 #include "aero/Airfoil.h"
+#include "aero/BladeElement.h"
 #include "rotorsim/Model.h"
 
 #include <gtest/gtest.h>
@@ -78,6 +79,39 @@ TEST(Airfoil, NonFiniteInputGivesNonFiniteCoefficients) {
     }
     // an infinite Mach number is clamped like any other beyond the last column
     EXPECT_TRUE(std::isfinite(t.calc(0.1, inf).cl));
+}
+
+// Blade-element section in reversed flow and in stall, NACA 0012 (TN-3361) table: with the air
+// arriving at the trailing edge (UT < 0) the angle of attack is twist + 180 deg, read from the
+// table near -180 deg; drag then points to the leading edge and the lift is normal to the reversed
+// relative wind. At 20 deg the table's stalled cl is used (the linear slope would give twice it).
+TEST(SectionLoads, ReversedFlowAndStallFromTheFullRangeTable) {
+    const auto t = make(loadTable("naca0012_tn3361.csv"));
+    rotorsim::aero::SectionInput in;
+    in.chord = 0.5;
+    in.density = 1.2;
+    in.soundSpeed = 340;
+    in.airfoil = &t;
+    in.twist = 0.1;
+    in.UT = -60;
+    in.UP = 0;
+    auto sl = rotorsim::aero::calcSectionLoads(in);
+    const auto c = t.calc(0.1 + rt::kPi, 60.0 / 340);
+    const double q = 0.5 * 1.2 * 60 * 60;
+    EXPECT_NEAR(rotorsim::aero::wrapAngle(sl.alpha), 0.1 - rt::kPi, 1e-12);
+    EXPECT_NEAR(sl.cl, c.cl, 1e-12);
+    EXPECT_GT(c.cl, 0.3) << "the table near -174 deg (reversed flow, nose up) has positive cl";
+    EXPECT_NEAR(sl.fLE, q * 0.5 * c.cd, 1e-9);  // drag towards the leading edge
+    EXPECT_NEAR(sl.fZ, -q * 0.5 * c.cl, 1e-9);  // positive pitch in reversed flow pushes down
+    // stall: UT > 0, alpha = 20 deg from the pitch alone
+    in.twist = 20 * rt::kPi / 180;
+    in.UT = 100;
+    sl = rotorsim::aero::calcSectionLoads(in);
+    const auto cs = t.calc(20 * rt::kPi / 180, 100.0 / 340);
+    EXPECT_NEAR(sl.cl, cs.cl, 1e-12);
+    EXPECT_LT(cs.cl, 0.75) << "post-stall value of the table";
+    EXPECT_NEAR(sl.fZ, 0.5 * 1.2 * 100 * 100 * 0.5 * cs.cl, 1e-9);
+    EXPECT_NEAR(sl.fLE, -0.5 * 1.2 * 100 * 100 * 0.5 * cs.cd, 1e-9);
 }
 
 TEST(Airfoil, EquationForm) {

@@ -19,6 +19,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <memory>
 #include <sstream>
 #include <vector>
@@ -287,6 +289,47 @@ TEST(RotorClosedForm, LocalMachFromTheAtmosphereSpeedOfSound) {
         EXPECT_NEAR(r.CT / CT, 1, kSameStripsTol);
         if (h > 0) EXPECT_GT(std::fabs(CTsl / CT - 1), 20 * kSameStripsTol);
     }
+}
+
+// Chord and twist from tables (CSV files): a blade tapered linearly from 0.4 m at the centre to
+// 0.2 m at the tip, twisted linearly by -10 deg (root to tip), uniform inflow, linear lift, hover.
+// Closed form of the same integral with c(r), theta(r) = theta0 + theta_tw r:
+//   CT = (N a / (2 pi R)) int_0^1 c(r) (theta(r) r^2 - lambda r) dr, lambda = sqrt(CT/2),
+// evaluated analytically (polynomials). Tolerance: the 1 % of the hover check.
+TEST(RotorClosedForm, HoverThrustWithChordAndTwistTables) {
+    namespace fs = std::filesystem;
+    const fs::path dir = fs::temp_directory_path() / "rotorsim_taper_twist";
+    fs::create_directories(dir);
+    {
+        std::ofstream(dir / "chord.csv") << "# r/R, chord [m]\n0,0.4\n0.5,0.3\n1,0.2\n";
+        std::ofstream(dir / "twist.csv") << "# r/R, twist [deg]\n0,0\n0.25,-2.5\n1,-10\n";
+    }
+    constexpr double c0 = 0.4, c1 = -0.2, tw = -10 * rt::kPi / 180;
+    for (double theta : {12.0, 16.0}) {
+        std::string xml = rotorModel(false);
+        const std::string ch = R"(<chord value=")";
+        const size_t i = xml.find(ch), j = xml.find("/>", i);
+        xml.replace(i, j + 2 - i,
+                    "<chord_table file=\"" + (dir / "chord.csv").string() + "\" y_unit=\"m\"/><twist_table file=\"" +
+                        (dir / "twist.csv").string() + "\" y_unit=\"deg\"/>");
+        auto m = rotorsim::loadModelFromString(xml, "taper_twist.xml");
+        rotorsim::RotorTestOptions o;
+        o.collective = theta * rt::kPi / 180;
+        o.tolerance = 1e-6;
+        const auto r = rotorsim::runRotorTest(m, o);
+        ASSERT_TRUE(r.converged);
+        const double th0 = theta * rt::kPi / 180, k = kBlades * kA / (2 * rt::kPi * kR);
+        // int c (th0 r^2 + tw r^3 - lam r) dr with c = c0 + c1 r
+        auto thrust = [&](double lam) {
+            return k * (c0 * (th0 / 3 + tw / 4 - lam / 2) + c1 * (th0 / 4 + tw / 5 - lam / 3));
+        };
+        double CT = 0.005;
+        for (int it = 0; it < 200; ++it) CT = thrust(std::sqrt(CT / 2));
+        std::printf("[ measured ] chord and twist tables (taper 0.4 -> 0.2 m, twist -10 deg), theta %.0f deg: CT %.6f vs %.6f (%+.3f %%)\n",
+                    theta, r.CT, CT, 100 * (r.CT / CT - 1));
+        EXPECT_NEAR(r.CT / CT, 1, kCtTol);
+    }
+    fs::remove_all(dir);
 }
 
 // The closed forms are small-angle, first-harmonic results: checked where those
