@@ -199,6 +199,32 @@ TEST(RotorClosedForm, HoverThrustWithPrandtlTipLoss) {
     }
 }
 
+// Tip-loss factor B (no lift outboard of B R), hover, uniform inflow, linear lift, untwisted:
+// CT = (sigma a/2)(theta B^3/3 - lambda B^2/2), lambda = sqrt(CT/2) [Johnson, Helicopter Theory
+// 2.6]. B = 0.9 falls on a station edge of the 40 stations, 0.97 inside one (that station keeps the
+// fraction of its width inboard of B R). Tolerance: the 1 % of the hover check.
+TEST(RotorClosedForm, HoverThrustWithTipLossFactor) {
+    for (double B : {0.9, 0.97}) {
+        std::string xml = rotorModel(false);
+        const std::string inflow = R"(<inflow model="uniform"/>)";
+        std::ostringstream tl;
+        tl << R"(<tip_loss model="factor"><factor value=")" << B << R"("/></tip_loss>)";
+        xml.replace(xml.find(inflow), inflow.size(), tl.str() + inflow);
+        auto m = rotorsim::loadModelFromString(xml, "tip_factor.xml");
+        rotorsim::RotorTestOptions o;
+        const double theta = 8.0, th = theta * rt::kPi / 180;
+        o.collective = th;
+        o.tolerance = 1e-6;
+        const auto r = rotorsim::runRotorTest(m, o);
+        ASSERT_TRUE(r.converged);
+        double CT = 0.005;
+        for (int i = 0; i < 200; ++i) CT = 0.5 * sigma() * kA * (th * B * B * B / 3 - 0.5 * std::sqrt(CT / 2) * B * B);
+        std::printf("[ measured ] tip-loss factor B %.2f, theta %.0f deg: CT %.6f vs %.6f (%+.3f %%)\n", B, theta, r.CT, CT,
+                    100 * (r.CT / CT - 1));
+        EXPECT_NEAR(r.CT / CT, 1, kCtTol);
+    }
+}
+
 // Equal-annulus stations with a separately sized tip element [seed 001]: 9 equal-area annuli from
 // the centre to 0.95 R and a 0.05 R tip element, each station at its area-mid radius sqrt((a^2+b^2)/2).
 // (1) The layout, rebuilt here from that definition, with the strip sum above: tolerance 1e-4

@@ -358,7 +358,13 @@ RotorLoadsNow calcRotorAero(const Assembly& a, const RotorRuntime& rt, const Sta
         const double rR = st.r / ar.radius;
         switch (ar.desc.tipLoss) {
         case TipLossModel::None: break;
-        case TipLossModel::Factor: in.liftFactor = rR > ar.desc.tipLossFactor ? 0.0 : 1.0; break;
+        case TipLossModel::Factor: {
+            // no lift outboard of B R: the station straddling B R keeps the fraction of its width inside
+            const double wR = st.dr / ar.radius;
+            in.liftFactor = wR > 0 ? std::clamp((ar.desc.tipLossFactor - (rR - 0.5 * wR)) / wR, 0.0, 1.0)
+                                   : (rR > ar.desc.tipLossFactor ? 0.0 : 1.0);
+            break;
+        }
         case TipLossModel::Prandtl: {
             // inflow angle from the shaft plane (not the pitched section)
             const SimTK::Vec3 wS = ~R_GS * wG;
