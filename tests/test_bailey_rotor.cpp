@@ -187,6 +187,18 @@ TEST(BaileyRotor, SameRotorAsBladesOnHingesGivesTheSameLoads) {
             EXPECT_NEAR(b0 / b.beta0, 1, kTwoWaysCone);
             EXPECT_NEAR(b1c, b.beta1c, std::max(kTwoWaysFlap * std::abs(b.beta1c), 0.1 * kDeg));
             EXPECT_NEAR(b1s, b.beta1s, std::max(kTwoWaysFlap * std::abs(b.beta1s), 0.1 * kDeg));
+            // the same analytic rotor on the test stand (closed forms, no time integration) is the
+            // rotor in the simulation: the stand's axes and inputs are the simulation's. Tolerance
+            // 1e-5 relative, 1e-7 rad: the simulation's driving hub holds its speed to ~1e-6
+            rotorsim::RotorTestOptions os = o;
+            os.rotor = "t";
+            const auto st = rotorsim::runRotorTest(rotorsim::loadModelFromString(baileyRotor(d3, 0), "analytic.xml"), os);
+            EXPECT_TRUE(st.closedForm);
+            EXPECT_NEAR(st.CT, a.CT, 1e-5 * std::abs(a.CT));
+            EXPECT_NEAR(st.CQ, a.CQ, 1e-5 * std::abs(a.CQ));
+            EXPECT_NEAR(st.beta0, b0, 1e-7);
+            EXPECT_NEAR(st.beta1c, b1c, 1e-7);
+            EXPECT_NEAR(st.beta1s, b1s, 1e-7);
         }
 }
 

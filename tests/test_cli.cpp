@@ -84,6 +84,20 @@ TEST(Cli, MissingFileAndBadOptions) {
     EXPECT_EQ(r.exitCode, 2) << r.out;
 }
 
+// An analytic <bailey_rotor> named with --rotor goes on the stand through its closed forms; what
+// it does not model (ground effect, blade weight, other inflow models) is refused, not ignored.
+TEST(Cli, BaileyRotorOnTheStand) {
+    const std::string m = rt::sourcePath("models/uh60a.xml");
+    auto r = rt::runCommand(cli() + " rotor " + m + " --rotor tail --collective-deg 20 --json");
+    EXPECT_EQ(r.exitCode, 0) << r.out;
+    EXPECT_NE(r.out.find("\"closed_form\":true"), std::string::npos) << r.out;
+    for (const char* bad : {" --height-m 3", " --gravity", " --inflow pitt_peters"}) {
+        r = rt::runCommand(cli() + " rotor " + m + " --rotor tail --collective-deg 20" + bad);
+        EXPECT_EQ(r.exitCode, 2) << bad << ": " << r.out;
+        EXPECT_NE(r.out.find("is a <bailey_rotor>"), std::string::npos) << r.out;
+    }
+}
+
 // The rotor stand needs a positive rotor speed: a zero or negative --rpm, or a model whose rotor has
 // no rated speed and no --rpm, stops with a message instead of running a still rotor to NaN flapping.
 TEST(Cli, RotorStandNeedsAPositiveSpeed) {

@@ -157,7 +157,7 @@ int main(int argc, char** argv) {
             const auto r = rotorsim::runRotorTest(desc, o);
             const double d = 180 / 3.14159265358979323846;
             if (json) {
-                nlohmann::json j = {{"model", desc.name}, {"converged", r.converged}, {"revolutions", r.revolutions},
+                nlohmann::json j = {{"model", desc.name}, {"converged", r.converged}, {"revolutions", r.revolutions}, {"closed_form", r.closedForm},
                                     {"CT", r.CT}, {"CQ", r.CQ}, {"CP", r.CP}, {"CH", r.CH}, {"CY", r.CY},
                                     {"CMx", r.CMx}, {"CMy", r.CMy}, {"hub_roll_N_m", r.hubRoll}, {"hub_pitch_N_m", r.hubPitch},
                                     {"beta0_deg", r.beta0 * d}, {"beta1c_deg", r.beta1c * d}, {"beta1s_deg", r.beta1s * d},
@@ -166,8 +166,11 @@ int main(int argc, char** argv) {
                                     {"power_W", r.power}};
                 std::cout << j.dump() << "\n";
             } else {
-                std::printf("rotor test stand, %s: %s after %d revolutions\n", desc.name.c_str(),
-                            r.converged ? "periodic" : "NOT periodic", r.revolutions);
+                if (r.closedForm)
+                    std::printf("rotor test stand, %s: analytic rotor, closed-form revolution averages\n", desc.name.c_str());
+                else
+                    std::printf("rotor test stand, %s: %s after %d revolutions\n", desc.name.c_str(),
+                                r.converged ? "periodic" : "NOT periodic", r.revolutions);
                 std::printf("CT %.6f  CQ %.7f  CP %.7f  CH %.7f  CY %.7f\n", r.CT, r.CQ, r.CP, r.CH, r.CY);
                 std::printf("hub roll %.1f N m  hub pitch %.1f N m (shaft axes)\n", r.hubRoll, r.hubPitch);
                 std::printf("beta0 %.4f deg  beta1c %.4f deg  beta1s %.4f deg\n", r.beta0 * d, r.beta1c * d, r.beta1s * d);

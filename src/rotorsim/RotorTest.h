@@ -40,9 +40,11 @@ struct RotorTestResult {
     double thrust = 0, torque = 0, power = 0; ///< [N], [N m], [W]
     int revolutions = 0;
     bool converged = false;
+    bool closedForm = false;            ///< an analytic (<bailey_rotor>) rotor: closed-form averages, no time integration
 };
 
-/// Throws ModelError / UsageError on a model without an aerodynamic rotor.
+/// Throws ModelError / UsageError on a model without an aerodynamic rotor. A <bailey_rotor>
+/// named in opts.rotor is evaluated from its closed forms (no blockage, no rotor wash on the stand).
 RotorTestResult runRotorTest(const ModelDesc& model, const RotorTestOptions& opts);
 
 } // namespace rotorsim

@@ -9,6 +9,7 @@
 
 #include "aero/Atmosphere.h"
 #include "rotorsim/Error.h"
+#include "sim/BaileyParams.h"
 
 #include <algorithm>
 #include <cmath>
@@ -102,17 +103,7 @@ void addBaileyRotors(Assembly& a) {
     for (const auto& d : model.baileyRotors) {
         auto b = std::make_shared<BaileyRuntime>();
         b->desc = d;
-        auto& p = b->params;
-        p.blades = d.blades;
-        p.radius = d.radius;
-        p.chord = d.chord;
-        p.liftSlope = d.liftSlope;
-        p.cd0 = d.cd0;
-        p.twist = d.twist;
-        p.tipLoss = d.tipLoss;
-        p.flapInertia = d.flapInertia;
-        p.flapSpring = d.flapSpring;
-        p.tanDelta3 = std::tan(d.delta3);
+        b->params = baileyParams(d);
         const int pi = a.findPart(d.parent);
         if (pi < 0 || !a.parts[pi].ownsBody)
             throw ModelError(d.sourceFile, d.sourceLine, "bailey_rotor", "parent '" + d.parent + "' is not a body of its own");

@@ -1,8 +1,10 @@
 // The isolated-rotor test stand, built on the public API only.
 #include "rotorsim/RotorTest.h"
 
+#include "aero/Atmosphere.h"
 #include "rotorsim/Error.h"
 #include "rotorsim/Simulation.h"
+#include "sim/BaileyParams.h"
 
 #include <cmath>
 #include <set>
@@ -11,12 +13,67 @@ namespace rotorsim {
 
 namespace {
 constexpr double kPi = 3.14159265358979323846;
+
+/// The analytic (Bailey-type) rotor on the stand: its closed forms are already revolution averages
+/// of a periodic rotor, so no time integration. Same axes as the blade-element stand: shaft tilted
+/// aft by the shaft angle, air moving aft (downwind = hub x, azimuth from downwind in the direction
+/// of rotation). Installation effects (fin blockage, the main rotor's wash) are not on the stand.
+RotorTestResult runBaileyStand(const ModelDesc& model, const BaileyRotorDesc& d, const RotorTestOptions& o) {
+    if (o.gravity) throw UsageError("rotor '" + d.name + "' is a <bailey_rotor>: its closed forms have no blade weight (--gravity)");
+    if (o.height >= 0) throw UsageError("rotor '" + d.name + "' is a <bailey_rotor>: it has no ground-effect model (--height-m)");
+    if (o.inflow >= 0 && o.inflow != static_cast<int>(InflowModel::Uniform))
+        throw UsageError("rotor '" + d.name + "' is a <bailey_rotor>: its inflow is uniform momentum (Glauert) only (--inflow uniform)");
+    aero::BaileyInputs in;
+    in.omega = o.rotorSpeed > 0 ? o.rotorSpeed : d.speed;
+    if (!(in.omega > 0))
+        throw UsageError("rotor test stand: rotor '" + d.name + "' of " + model.sourceFile + " has no rated speed; the stand needs a positive speed (--rpm)");
+    in.rho = aero::calcIsa(model.atmosphere.altitude, model.atmosphere.temperatureOffset).density;
+    const double OR = in.omega * d.radius;
+    in.mu = o.windSpeed * std::cos(o.shaftAngle) / OR;
+    in.lambdaClimb = -o.windSpeed * std::sin(o.shaftAngle) / OR; // aft tilt: air up through the disc
+    in.theta0 = o.collective;
+    in.theta1c = o.cyclicCosine;
+    in.theta1s = o.cyclicSine;
+    const auto p = baileyParams(d);
+    const aero::BaileyResult b = aero::solveBailey(p, in);
+    RotorTestResult r;
+    const double norm = in.rho * kPi * d.radius * d.radius * OR * OR;
+    r.CT = b.CT;
+    r.CQ = b.CQ;
+    r.CP = b.CQ;
+    r.CH = b.CH;
+    r.CY = b.CY;
+    r.thrust = b.CT * norm;
+    r.torque = b.CQ * norm * d.radius;
+    r.power = r.torque * in.omega;
+    r.beta0 = b.beta0;
+    r.beta1c = b.beta1c;
+    r.beta1s = b.beta1s;
+    r.lambdaInduced = b.lambdaInduced;
+    r.lambdaTotal = b.lambda;
+    r.mu = in.mu;
+    // centre-spring moment on the hub, N K (beta1s, -beta1c) / 2 in wind (= shaft) axes; a clockwise
+    // rotor is the mirror image (y flipped): its roll moment, an axial vector's x, changes sign
+    const double Kb = d.flapSpring * d.blades / 2;
+    r.hubRoll = d.direction * Kb * b.beta1s;
+    r.hubPitch = -Kb * b.beta1c;
+    r.CMx = r.hubRoll / (norm * d.radius);
+    r.CMy = r.hubPitch / (norm * d.radius);
+    r.figureOfMerit = r.CP > 0 && r.CT > 0 ? std::pow(r.CT, 1.5) / (std::sqrt(2.0) * r.CP) : 0;
+    r.revolutions = 0;
+    r.converged = true;
+    r.closedForm = true;
+    return r;
 }
+} // namespace
 
 RotorTestResult runRotorTest(const ModelDesc& model, const RotorTestOptions& o) {
     const RotorDesc* rotor = nullptr;
     for (const auto& r : model.rotors)
         if ((o.rotor.empty() && r.aero.enabled) || r.name == o.rotor) { rotor = &r; break; }
+    if (!rotor && !o.rotor.empty())
+        for (const auto& b : model.baileyRotors)
+            if (b.name == o.rotor) return runBaileyStand(model, b, o);
     if (!rotor) throw UsageError(o.rotor.empty() ? "the model has no rotor with <aerodynamics>" : "unknown rotor '" + o.rotor + "'");
     if (!rotor->aero.enabled) throw UsageError("rotor '" + rotor->name + "' has no <aerodynamics>");
 
