@@ -50,6 +50,29 @@ TEST(PittPeters, SteadyHoverEqualsMomentumTheory) {
     EXPECT_NEAR(r.lambdaInduced / lm, 1, kMomentumTol);
 }
 
+// Forward flight: the uniform and Mangler-Squire mean inflow state, steady on the stand, satisfies
+// Glauert's momentum equation lambda_i = CT / (2 sqrt(mu^2 + lambda^2)), lambda = lambda_c + lambda_i,
+// with the stand's own revolution-averaged CT (shaft tilted forward 5 deg: the free stream comes
+// down through the disc). Pitt-Peters is left out: its mean row carries the pitch-moment coupling.
+TEST(Momentum, ForwardFlightMeanInflowIsGlauerts) {
+    for (const char* model : {"uniform", "mangler_squire"})
+        for (double mu : {0.1, 0.25}) {
+            auto m = rotorsim::loadModelFromString(hoverRotor(model), "ff.xml");
+            rotorsim::RotorTestOptions o;
+            o.collective = 8 * rt::kPi / 180;
+            o.shaftAngle = -5 * rt::kPi / 180;
+            o.tolerance = 1e-7;
+            const double OR = m.rotors[0].speed * m.rotors[0].radius;
+            o.windSpeed = mu * OR / std::cos(o.shaftAngle);
+            const auto r = rotorsim::runRotorTest(m, o);
+            EXPECT_TRUE(r.converged);
+            const double glauert = r.CT / (2 * std::sqrt(r.mu * r.mu + r.lambdaTotal * r.lambdaTotal));
+            std::printf("[ measured ] %s mu %.2f: lambda_i %.6f vs Glauert %.6f (%+.4f %%)\n", model, r.mu, r.lambdaInduced,
+                        glauert, 100 * (r.lambdaInduced / glauert - 1));
+            EXPECT_NEAR(r.lambdaInduced / glauert, 1, kMomentumTol);
+        }
+}
+
 // Linearised mean-inflow equation in hover (Omega-scaled time tau):
 //   M0 dl/dtau = CT(l) - 2 l^2  ->  tau_c = M0 / (4 l + sigma a / 4),  dCT/dl = -sigma a / 4
 // for linear lift, uniform inflow and no tip loss [Pitt & Peters 1981; Johnson, Helicopter Theory 2.6].
