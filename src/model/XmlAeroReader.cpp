@@ -309,6 +309,12 @@ AeroBodyDesc readAeroBody(Elem& e) {
         }
         if (yDim != kDimless && (area || len))
             t.fail("a dimensional (\"/q\") table cannot be combined with reference_area / reference_length");
+        // a coefficient table needs the reference it is a coefficient of: no silent 1 m^2 / 1 m
+        if (yDim == kDimless && !area)
+            t.fail("a " + c + " coefficient table (y_unit 1) needs <reference_area> on its <aero_body> "
+                   "(or give the table as dimensional \"/q\" with y_unit " + (moment ? std::string("m^3 or ft^3") : std::string("m^2 or ft^2")) + ")");
+        if (yDim == kDimless && moment && !len)
+            t.fail("a " + c + " moment coefficient table needs <reference_length> on its <aero_body>");
         Table1 raw = readTable(t, kAngle, yDim);
         tb.x = raw.x;
         tb.y = raw.y;
