@@ -152,6 +152,11 @@ void checkModel(ModelDesc& model) {
         if (p.joint.type == JointType::Free && p.mass.mass <= 0)
             throw ModelError(p.sourceFile, p.sourceLine, "part",
                              "the free root '" + p.name + "' is massless: a massless free body is singular");
+        if (p.joint.type == JointType::Free && p.mass.mass > 0 &&
+            (p.mass.Ixx <= 0 || p.mass.Iyy <= 0 || p.mass.Izz <= 0))
+            throw ModelError(p.sourceFile, p.sourceLine, "part",
+                             "the free part '" + p.name + "' has mass but no <inertia> about every axis (Ixx, Iyy, Izz > 0 "
+                             "needed): its rotations would be singular");
         if (terminal && p.joint.type == JointType::Pin) {
             // inertia about the pin axis through the joint origin
             const auto& a = p.joint.axis;
