@@ -74,6 +74,17 @@ rotorsim::RotorTestResult stand(bool flapHinge, double thetaDeg, double mu) {
     return r;
 }
 
+// Hover on the stand (no wind) of a model given as XML, collective in radians, periodic to 1e-6.
+rotorsim::RotorTestResult hoverStand(const std::string& xml, const char* name, double collective) {
+    const auto m = rotorsim::loadModelFromString(xml, name);
+    rotorsim::RotorTestOptions o;
+    o.collective = collective;
+    o.tolerance = 1e-6;
+    auto r = rotorsim::runRotorTest(m, o);
+    EXPECT_TRUE(r.converged) << name << ": not periodic after " << r.revolutions << " revolutions";
+    return r;
+}
+
 TEST(RotorClosedForm, HoverThrustInducedVelocityAndProfilePower) {
     for (double theta : {6.0, 10.0}) {
         const auto r = stand(false, theta, 0.0);
@@ -127,12 +138,7 @@ TEST(RotorClosedForm, HoverThrustWithTwoAirfoilsBySpan) {
            << kCd0 << R"("/></airfoil><span airfoil="out"><from value=")" << kR1
            << R"("/><to value="1"/></span><span airfoil="in"><from value="0"/><to value=")" << kR1 << R"("/></span>)";
         xml.replace(i, j + std::string("</airfoil>").size() - i, af.str());
-        auto m = rotorsim::loadModelFromString(xml, "two_airfoils.xml");
-        rotorsim::RotorTestOptions o;
-        o.collective = kTheta * rt::kPi / 180;
-        o.tolerance = 1e-6;
-        const auto r = rotorsim::runRotorTest(m, o);
-        ASSERT_TRUE(r.converged);
+        const auto r = hoverStand(xml, "two_airfoils.xml", kTheta * rt::kPi / 180);
         const double th = kTheta * rt::kPi / 180, s = sigma(), r1 = kR1;
         double CT = 0.005;
         for (int k = 0; k < 200; ++k) {
@@ -179,12 +185,7 @@ TEST(RotorClosedForm, HoverThrustWithPrandtlTipLoss) {
         std::string xml = rotorModel(false);
         const std::string inflow = R"(<inflow model="uniform"/>)";
         xml.replace(xml.find(inflow), inflow.size(), R"(<tip_loss model="prandtl"/>)" + inflow);
-        auto m = rotorsim::loadModelFromString(xml, "prandtl.xml");
-        rotorsim::RotorTestOptions o;
-        o.collective = theta * rt::kPi / 180;
-        o.tolerance = 1e-6;
-        const auto r = rotorsim::runRotorTest(m, o);
-        ASSERT_TRUE(r.converged);
+        const auto r = hoverStand(xml, "prandtl.xml", theta * rt::kPi / 180);
         const double th = theta * rt::kPi / 180, lam = r.lambdaInduced;
         std::vector<double> x, w;
         uniformStrips(40, x, w);
@@ -210,13 +211,8 @@ TEST(RotorClosedForm, HoverThrustWithTipLossFactor) {
         std::ostringstream tl;
         tl << R"(<tip_loss model="factor"><factor value=")" << B << R"("/></tip_loss>)";
         xml.replace(xml.find(inflow), inflow.size(), tl.str() + inflow);
-        auto m = rotorsim::loadModelFromString(xml, "tip_factor.xml");
-        rotorsim::RotorTestOptions o;
         const double theta = 8.0, th = theta * rt::kPi / 180;
-        o.collective = th;
-        o.tolerance = 1e-6;
-        const auto r = rotorsim::runRotorTest(m, o);
-        ASSERT_TRUE(r.converged);
+        const auto r = hoverStand(xml, "tip_factor.xml", th);
         double CT = 0.005;
         for (int i = 0; i < 200; ++i) CT = 0.5 * sigma() * kA * (th * B * B * B / 3 - 0.5 * std::sqrt(CT / 2) * B * B);
         std::printf("[ measured ] tip-loss factor B %.2f, theta %.0f deg: CT %.6f vs %.6f (%+.3f %%)\n", B, theta, r.CT, CT,
@@ -338,12 +334,7 @@ TEST(RotorClosedForm, HoverThrustWithChordAndTwistTables) {
         xml.replace(i, j + 2 - i,
                     "<chord_table file=\"" + (dir / "chord.csv").string() + "\" y_unit=\"m\"/><twist_table file=\"" +
                         (dir / "twist.csv").string() + "\" y_unit=\"deg\"/>");
-        auto m = rotorsim::loadModelFromString(xml, "taper_twist.xml");
-        rotorsim::RotorTestOptions o;
-        o.collective = theta * rt::kPi / 180;
-        o.tolerance = 1e-6;
-        const auto r = rotorsim::runRotorTest(m, o);
-        ASSERT_TRUE(r.converged);
+        const auto r = hoverStand(xml, "taper_twist.xml", theta * rt::kPi / 180);
         const double th0 = theta * rt::kPi / 180, k = kBlades * kA / (2 * rt::kPi * kR);
         // int c (th0 r^2 + tw r^3 - lam r) dr with c = c0 + c1 r
         auto thrust = [&](double lam) {
