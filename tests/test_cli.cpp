@@ -84,6 +84,22 @@ TEST(Cli, MissingFileAndBadOptions) {
     EXPECT_EQ(r.exitCode, 2) << r.out;
 }
 
+// Numeric options the user gives are checked, never replaced by the default: a zero or negative
+// step, duration or interval, NaN, a negative mass change (each used to run with the default).
+TEST(Cli, BadNumericOptionsAreErrorsNotDefaults) {
+    const std::string m = rt::sourcePath("models/teeter2.xml"), out = " --out " + tmp("rotorsim_badopt.csv");
+    for (const char* bad : {" --dt -1", " --dt 0", " --dt nan", " --duration -2", " --output-interval -1",
+                            " --mass-change 0.5:hub:-5", " --mass-change -1:hub:5"}) {
+        const auto r = rt::runCommand(cli() + " run " + m + out + bad);
+        EXPECT_EQ(r.exitCode, 2) << bad << ": " << r.out;
+        EXPECT_NE(r.out.find("must be"), std::string::npos) << bad << ": " << r.out;
+    }
+    auto r = rt::runCommand(cli() + " bench " + m + " --warmup -1");
+    EXPECT_EQ(r.exitCode, 2) << r.out;
+    r = rt::runCommand(cli() + " rotor " + rt::sourcePath("models/caradonna_tung.xml") + " --collective-deg 8 --height-m 0");
+    EXPECT_EQ(r.exitCode, 2) << r.out;
+}
+
 // An analytic <bailey_rotor> named with --rotor goes on the stand through its closed forms; what
 // it does not model (ground effect, blade weight, other inflow models) is refused, not ignored.
 TEST(Cli, BaileyRotorOnTheStand) {

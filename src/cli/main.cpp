@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <sstream>
@@ -38,6 +39,9 @@ rotorsim::MassChange parseMassChange(const std::string& text) {
     m.time = nums(f[0]).at(0);
     m.part = f[1];
     m.mass.mass = nums(f[2]).at(0);
+    if (!std::isfinite(m.time) || m.time < 0) throw rotorsim::UsageError("--mass-change '" + text + "': the time must be >= 0");
+    if (!std::isfinite(m.mass.mass) || m.mass.mass < 0)
+        throw rotorsim::UsageError("--mass-change '" + text + "': the mass must be >= 0");
     if (f.size() > 3) {
         auto c = nums(f[3]);
         if (c.size() != 3) throw rotorsim::UsageError("--mass-change: centre of mass needs 3 numbers");
@@ -48,6 +52,10 @@ rotorsim::MassChange parseMassChange(const std::string& text) {
         if (i.size() != 3 && i.size() != 6) throw rotorsim::UsageError("--mass-change: inertia needs 3 or 6 numbers");
         m.mass.Ixx = i[0]; m.mass.Iyy = i[1]; m.mass.Izz = i[2];
         if (i.size() == 6) { m.mass.Ixy = i[3]; m.mass.Ixz = i[4]; m.mass.Iyz = i[5]; }
+        for (double x : i)
+            if (!std::isfinite(x)) throw rotorsim::UsageError("--mass-change '" + text + "': inertia must be finite");
+        if (m.mass.Ixx < 0 || m.mass.Iyy < 0 || m.mass.Izz < 0)
+            throw rotorsim::UsageError("--mass-change '" + text + "': moments of inertia must be >= 0");
     }
     return m;
 }
@@ -120,6 +128,22 @@ int main(int argc, char** argv) {
     }
 
     try {
+        // numeric options the user gave must make sense: never a silent fall-back to the default
+        CLI::App* sc = run->parsed() ? run : bench->parsed() ? bench : rotor->parsed() ? rotor : liftoff;
+        auto check = [&](const char* opt, double v, bool ok, const char* what) {
+            if (sc->get_option_no_throw(opt) && sc->count(opt) && !(std::isfinite(v) && ok))
+                throw rotorsim::UsageError(std::string(opt) + " must be " + what + ", got " + std::to_string(v));
+        };
+        check("--dt", dt, dt > 0, "a positive step [s]");
+        check("--duration", duration, duration > 0, "a positive time [s]");
+        check("--output-interval", outInterval, outInterval >= 0, "0 (every step) or a positive interval [s]");
+        check("--warmup", warmup, warmup >= 0, "a time >= 0 [s]");
+        check("--collective-deg", coll, true, "a finite angle");
+        check("--cyclic-s-deg", cycS, true, "a finite angle");
+        check("--cyclic-c-deg", cycC, true, "a finite angle");
+        check("--speed-ms", speed, true, "a finite speed");
+        check("--shaft-angle-deg", shaft, true, "a finite angle");
+        check("--height-m", height, height > 0, "a positive height above the ground [m]");
         rotorsim::ModelDesc desc = rotorsim::loadModel(model);
         for (const auto& m : massChanges) {
             auto mc = parseMassChange(m);
