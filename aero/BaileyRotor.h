@@ -12,7 +12,9 @@
 // disc); linear lift a alpha on 0 .. B R (tip-loss factor B), constant
 // profile drag cd0 on 0 .. R; small angles; reversed flow and stall are not
 // modelled (the loss of lift inside the reverse-flow circle is an O(mu^4)
-// term); the hub's own angular rate does not enter the flapping.
+// term); the hub's steady angular rate (p, q) enters the flapping through the
+// gyroscopic moment and the blade's own vertical velocity; its angular
+// acceleration and products of rates with flapping are left out.
 //
 // Coefficients use rho pi R^2 (Omega R)^2 (and R for torque), in wind-hub
 // axes: azimuth psi from downwind in the direction of rotation, H downwind,
@@ -47,6 +49,7 @@ struct BaileyInputs {
     double lambdaClimb = 0;  ///< free-stream component through the disc (against the thrust) / (Omega R)
     double theta0 = 0;       ///< collective at the root, before delta3 [rad]
     double theta1c = 0, theta1s = 0; ///< cyclic in wind-hub azimuth [rad]
+    double hubRollRate = 0, hubPitchRate = 0; ///< the hub's angular velocity about the wind-hub x (downwind) and y axes [rad/s]
 };
 
 struct BaileyResult {

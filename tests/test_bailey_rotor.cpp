@@ -202,6 +202,88 @@ TEST(BaileyRotor, SameRotorAsBladesOnHingesGivesTheSameLoads) {
         }
 }
 
+// The hub's own rotation: a very heavy body turning at a steady rate about the hub y axis (pitch)
+// or x axis (roll), hover, no wind, no gravity, carries the rotor as blade bodies on flap hinges at
+// the centre, and an identical body the analytic rotor; both rotation directions. Oracles: (1) the
+// blades as bodies (the same rotor two ways, tolerance as above); (2) the hover closed form of the
+// analytic rotor's own equations with nu = 1, no delta3, rates p, q about the hub x (aft) and y axes
+// of the counter-clockwise frame: beta1c = p/Omega + 16 q/(gamma B^4 Omega),
+// beta1s = q/Omega - 16 p/(gamma B^4 Omega) (the gyroscopic moment against the aerodynamic damping
+// of the rotating blade), to 1e-6 rad.
+std::string pitchingRig(double rate, const char* axis, const char* dir) {
+    std::ostringstream x;
+    x << R"(<rotorsim name="pitching" version="1"><simulation><gravity value="0"/><dt value="0.0002"/></simulation>
+      <part name="base" parent="ground"><joint type="ground"/><mass value="1"/><inertia value="1 1 1"/></part>
+      <part name="bodyA" parent="base"><joint type="pin"><axis value=")" << axis << R"("/><initial_rate value=")" << rate << R"("/></joint>
+        <mass value="1e6"/><inertia value="1e7 1e7 1e7"/></part>
+      <part name="bodyB" parent="base"><joint type="pin"><axis value=")" << axis << R"("/><initial_rate value=")" << rate << R"("/></joint>
+        <mass value="1e6"/><inertia value="1e7 1e7 1e7"/></part>
+      <rotor name="r" parent="bodyA" blades="4" direction=")" << dir << R"("><location value="0 0 0"/>
+        <radius value="1.675"/><speed value="124.62"/><drive mode="prescribed"/>
+        <hub><mass value="10"/><polar_inertia value="0.5"/></hub>
+        <hinge type="flap"><offset value="0"/></hinge><hinge type="feather"><offset value="0"/></hinge>
+        <blade><mass value="4.5"/><first_moment value="3.77"/><inertia value="4.2"/><torsion_inertia value="0.0005"/></blade>
+        <controls><theta0 value="15" unit="deg"/></controls>
+        <aerodynamics><airfoil name="lin" form="equation">)" << kSection << R"(</airfoil>
+          <chord value="0.25"/><twist value="-8" unit="deg"/><root_cutout value="0"/>
+          <stations count="40"/><tip_loss model="factor"><factor value="0.95"/></tip_loss>
+          <inflow model="uniform"/></aerodynamics></rotor>
+      <rotor name="drv" parent="bodyB" blades="2" direction="ccw"><location value="0 0 -3"/><radius value="1"/>
+        <speed value="124.62"/><drive mode="prescribed"/><hub><mass value="1"/><polar_inertia value="0.1"/></hub>
+        <blade><mass value="0.1"/><first_moment value="0.05"/><inertia value="0.04"/></blade></rotor>
+      <bailey_rotor name="t" parent="bodyB" blades="4" direction=")" << dir << R"(">
+        <location value="0 0 0"/><hub_orientation value="0 180 0" unit="deg"/>
+        <radius value="1.675"/><speed value="124.62"/>
+        <drive mode="geared" rotor="drv"><gear_ratio value="1"/></drive>
+        <polar_inertia value="17.3"/><chord value="0.25"/><twist value="-8" unit="deg"/>
+        <lift_slope value="5.73"/><profile_drag value="0.01"/><tip_loss value="0.95"/>
+        <blade_flap_inertia value="4.2"/><collective value="15" unit="deg"/>
+      </bailey_rotor></rotorsim>)";
+    return x.str();
+}
+
+TEST(BaileyRotor, HubRatesFlapTheRotorAsBladesOnHingesDo) {
+    constexpr double kClosedFormTol = 1e-6; // rad: the analytic rotor's own equations
+    struct Case {
+        double rate;
+        const char *axis, *dir;
+    };
+    for (const Case& c : {Case{0.5, "0 1 0", "ccw"}, Case{-0.3, "0 1 0", "ccw"}, Case{0.4, "1 0 0", "ccw"},
+                          Case{0.4, "0 1 0", "cw"}, Case{0.4, "1 0 0", "cw"}}) {
+        const bool roll = c.axis[0] == '1';
+        const int d = c.dir[1] == 'c' ? 1 : -1; // "ccw" / "cw"
+        rotorsim::Simulation sim(rotorsim::loadModelFromString(pitchingRig(c.rate, c.axis, c.dir), "pitching.xml"));
+        sim.advanceTo(0.6); // ~12 revolutions: the flap transient has decayed (gamma ~ 3.3)
+        // blades as bodies: first harmonics of the tip flapping over one revolution
+        const int steps = static_cast<int>(std::lround(2 * rt::kPi / 124.62 / 0.0002));
+        double b0 = 0, bc = 0, bs = 0;
+        int n = 0;
+        for (int k = 0; k < steps; ++k) {
+            sim.step();
+            const auto L = sim.getRotorLoads("r");
+            for (size_t b = 0; b < L.tipFlap.size(); ++b, ++n) {
+                b0 += L.tipFlap[b];
+                bc += 2 * L.tipFlap[b] * std::cos(L.tipAzimuth[b]);
+                bs += 2 * L.tipFlap[b] * std::sin(L.tipAzimuth[b]);
+            }
+        }
+        b0 /= n, bc /= n, bs /= n;
+        const double a1c = sim.getChannel("t_beta1c_deg") * kDeg, a1s = sim.getChannel("t_beta1s_deg") * kDeg;
+        const double gamma = 1.225 * 5.73 * 0.25 * std::pow(1.675, 4) / 4.2, B4 = std::pow(0.95, 4);
+        // hub axes: x aft (= -part x), y = part y; the counter-clockwise frame mirrors y, which turns an
+        // angular velocity's x over: p = -d * rate about part x (roll), q = rate about part y (pitch)
+        const double pb = roll ? -d * c.rate / 124.62 : 0.0, qb = roll ? 0.0 : c.rate / 124.62;
+        const double cf1c = pb + 16 * qb / (gamma * B4), cf1s = qb - 16 * pb / (gamma * B4);
+        std::printf("[ measured ] hub %s rate %+.1f rad/s, %s: beta1c %.3f / %.3f / %.3f deg, beta1s %.3f / %.3f / %.3f deg "
+                    "(analytic / bodies / closed form)\n",
+                    roll ? "roll" : "pitch", c.rate, c.dir, a1c / kDeg, bc / kDeg, cf1c / kDeg, a1s / kDeg, bs / kDeg, cf1s / kDeg);
+        EXPECT_NEAR(a1c, cf1c, kClosedFormTol);
+        EXPECT_NEAR(a1s, cf1s, kClosedFormTol);
+        EXPECT_NEAR(a1c, bc, std::max(kTwoWaysFlap * std::abs(bc), 0.1 * kDeg));
+        EXPECT_NEAR(a1s, bs, std::max(kTwoWaysFlap * std::abs(bs), 0.1 * kDeg));
+    }
+}
+
 // A very heavy free body: side acceleration follows the thrust direction (tail rotor to
 // starboard or to port of the fin, tractor or pusher by geometry) and the torque reaction about
 // the shaft (body y) flips with the direction of rotation.

@@ -63,6 +63,13 @@ BaileyLoadsNow calcBaileyLoads(const Assembly& a, const BaileyRuntime& b, const 
     in.mu = std::hypot(vx, vy) / OR;
     in.lambdaClimb = -vz / OR; // air coming down through the disc, against the thrust
     in.theta0 = L.theta0;
+    // the hub's angular velocity (the parent body's) in hub axes, then in the counter-clockwise frame
+    // (an axial vector: mirroring y turns x and z over) and in wind-hub axes
+    const SimTK::Vec3 wH = ~X_GH.R() * mb.getBodyAngularVelocity(s);
+    const double wx = dir * wH[0], wy = wH[1];
+    const double pw0 = in.mu > 1e-9 ? std::atan2(vy, vx) : 0.0, cw = std::cos(pw0), sw = std::sin(pw0);
+    in.hubRollRate = wx * cw + wy * sw;
+    in.hubPitchRate = -wx * sw + wy * cw;
     const aero::BaileyResult r = aero::solveBailey(b.params, in);
     const double V = vAir.norm();
     L.blockage = d.blockageHover * std::max(0.0, 1 - V / d.blockageVanishSpeed);
