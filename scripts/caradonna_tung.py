@@ -5,7 +5,7 @@ Runs `rotorsim rotor` for every collective and inflow model and prints C_T, the 
 lambda_i; `--tip-loss` swaps the model's tip-loss element for another one (e.g. "factor:0.917") on a
 temporary copy, to try alternatives without editing models/caradonna_tung.xml.
 
-    scripts/build.sh && scripts/caradonna_tung.py [--tip-loss prandtl|none|factor:B] [--json]
+    scripts/build.sh && scripts/caradonna_tung.py [--tip-loss prandtl|none|factor:B] [--json] [--plot F.png]
 """
 import argparse
 import json
@@ -25,6 +25,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--tip-loss", default=None, help="prandtl, none or factor:B (default: the model's)")
     ap.add_argument("--json", action="store_true", help="print one JSON object")
+    ap.add_argument("--plot", default=None, help="write C_T against collective, every inflow model and the measurement, to this PNG")
     ap.add_argument("--rotorsim", default=os.path.join(ROOT, "build", "rotorsim"))
     a = ap.parse_args()
     model = os.path.join(ROOT, "models", "caradonna_tung.xml")
@@ -58,6 +59,22 @@ def main():
     finally:
         if tmp:
             shutil.rmtree(tmp)
+    if a.plot:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        fig, ax = plt.subplots(figsize=(6, 4))
+        for inflow in INFLOW:
+            pts = [(r["collective_deg"], r["CT"]) for r in rows if r["inflow"] == inflow]
+            ax.plot([x for x, _ in pts], [y for _, y in pts], marker="o", label=inflow)
+        ax.plot(list(MEASURED), list(MEASURED.values()), "ks", label="NASA TM-81232")
+        ax.set_xlabel("collective [deg]")
+        ax.set_ylabel("C_T [-]")
+        ax.set_title("Caradonna-Tung hover, tip loss: %s" % (a.tip_loss or "model's"))
+        ax.grid(True)
+        ax.legend()
+        fig.tight_layout()
+        fig.savefig(a.plot, dpi=120)
     if a.json:
         print(json.dumps({"tip_loss": a.tip_loss or "model", "rows": rows}))
         return
