@@ -196,6 +196,7 @@ void addRotorAerodynamics(Assembly& a) {
                 throw ModelError(rd.sourceFile, rd.sourceLine, "aerodynamics",
                                  "rotor '" + rd.name + "' blade " + std::to_string(k) + " has no part with mass to carry its blade elements");
             std::sort(bb.begin(), bb.end(), [](const BladeBody& x, const BladeBody& y) { return x.r0 < y.r0; });
+            double inner = rd.aero.rootCutout; // the strips tile root cut-out .. tip
             for (size_t i = 0; i < rs.size(); ++i) {
                 const double r = rs[i] * rd.radius;
                 const BladeBody* owner = &bb.front();
@@ -206,6 +207,8 @@ void addRotorAerodynamics(Assembly& a) {
                 st.p_BS = SimTK::Vec3(r - owner->r0, 0, 0);
                 st.r = r;
                 st.dr = ws[i] * rd.radius;
+                st.rInner = inner * rd.radius;
+                inner += ws[i];
                 st.chord = rd.aero.chord.eval(rs[i]);
                 st.twist = rd.aero.twist.eval(rs[i]);
                 st.airfoil = airfoilAt(rs[i]);
@@ -359,10 +362,9 @@ RotorLoadsNow calcRotorAero(const Assembly& a, const RotorRuntime& rt, const Sta
         switch (ar.desc.tipLoss) {
         case TipLossModel::None: break;
         case TipLossModel::Factor: {
-            // no lift outboard of B R: the station straddling B R keeps the fraction of its width inside
-            const double wR = st.dr / ar.radius;
-            in.liftFactor = wR > 0 ? std::clamp((ar.desc.tipLossFactor - (rR - 0.5 * wR)) / wR, 0.0, 1.0)
-                                   : (rR > ar.desc.tipLossFactor ? 0.0 : 1.0);
+            // no lift outboard of B R: the strip straddling B R keeps the fraction of its width inside
+            in.liftFactor = st.dr > 0 ? std::clamp((ar.desc.tipLossFactor * ar.radius - st.rInner) / st.dr, 0.0, 1.0)
+                                      : (rR > ar.desc.tipLossFactor ? 0.0 : 1.0);
             break;
         }
         case TipLossModel::Prandtl: {

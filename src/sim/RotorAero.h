@@ -16,6 +16,7 @@ struct AeroStation {
     BuiltPart body;        ///< the segment body carrying the station
     SimTK::Vec3 p_BS;      ///< station point in that body's frame [m]
     double r = 0, dr = 0;  ///< radius from the shaft and width [m]
+    double rInner = 0;     ///< inner edge of its strip [m] (the station sits at the strip's area-mid radius for equal annuli)
     double chord = 0, twist = 0;
     const aero::Airfoil* airfoil = nullptr;
     int blade = 0;
