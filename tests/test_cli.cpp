@@ -82,6 +82,9 @@ TEST(Cli, MissingFileAndBadOptions) {
     EXPECT_EQ(r.exitCode, 2) << r.out;
     r = rt::runCommand(cli() + " frobnicate");
     EXPECT_EQ(r.exitCode, 2) << r.out;
+    r = rt::runCommand(cli() + " run " + rt::sourcePath("models")); // a directory, not a file
+    EXPECT_EQ(r.exitCode, 1) << r.out;
+    EXPECT_NE(r.out.find("is a directory"), std::string::npos) << r.out;
 }
 
 // Numeric options the user gives are checked, never replaced by the default: a zero or negative

@@ -17,6 +17,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <system_error>
 #include <fstream>
 #include <map>
 #include <optional>
@@ -683,6 +684,8 @@ ModelDesc parse(const std::string& text, const Ctx& ctx) {
 } // namespace
 
 ModelDesc loadModel(const std::string& path) {
+    std::error_code ec;
+    if (fs::is_directory(path, ec)) throw ModelError(path, 0, "", "is a directory, not a model file");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw ModelError(path, 0, "", "cannot open model file");
     std::stringstream ss;
