@@ -17,12 +17,12 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <system_error>
 #include <fstream>
 #include <map>
 #include <optional>
 #include <set>
 #include <sstream>
+#include <system_error>
 
 namespace rotorsim {
 
