@@ -75,6 +75,9 @@ AirfoilDesc readAirfoilTable(Elem& e, const std::string& name) {
     constexpr double kPi = 3.14159265358979323846;
     if (a.alpha.front() > -kPi + 1e-9 || a.alpha.back() < kPi - 1e-9)
         e.fail("airfoil table '" + file + "' must span alpha -180..180 deg (it is wrapped around)");
+    if (a.alpha.front() < -kPi - 1e-9 || a.alpha.back() > kPi + 1e-9)
+        e.fail("airfoil table '" + file + "' has angles of attack beyond +/-180 deg (" + std::to_string(a.alpha.back()) +
+               " rad): a table in degrees needs alpha_unit=\"deg\"");
     return a;
 }
 
