@@ -85,6 +85,9 @@ BaileyResult calcBaileyAtInflow(const BaileyRotorParams& p, const BaileyInputs& 
     out.CH = sa2 * (Hi + dOverA * mu / 2);
     out.CY = sa2 * Yi;
     out.beta0 = b0; out.beta1c = b1c; out.beta1s = b1s;
+    const double Kb = p.flapSpring * p.blades / 2; // the springs pull the hub towards the tip-path plane
+    out.hubMomentX = Kb * b1s;
+    out.hubMomentY = -Kb * b1c;
     out.lambda = lam;
     out.lambdaInduced = lam - in.lambdaClimb;
     return out;

@@ -57,6 +57,8 @@ struct BaileyResult {
     double lambdaInduced = 0, lambda = 0;   ///< induced and total inflow ratio
     double beta0 = 0, beta1c = 0, beta1s = 0; ///< flapping [rad], wind-hub azimuth
     double lockNumber = 0, nu2 = 1;
+    /// centre-spring moment on the hub, N K (beta1s, -beta1c) / 2, wind-hub x and y [N m]
+    double hubMomentX = 0, hubMomentY = 0;
 };
 
 /// Loads and flapping at a given total inflow ratio lambda.

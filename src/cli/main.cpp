@@ -144,6 +144,7 @@ int main(int argc, char** argv) {
         check("--speed-ms", speed, true, "a finite speed");
         check("--shaft-angle-deg", shaft, true, "a finite angle");
         check("--height-m", height, height > 0, "a positive height above the ground [m]");
+        check("--rpm", rpm, rpm > 0, "a positive rotor speed");
         rotorsim::ModelDesc desc = rotorsim::loadModel(model);
         for (const auto& m : massChanges) {
             auto mc = parseMassChange(m);
@@ -162,8 +163,6 @@ int main(int argc, char** argv) {
             o.collective = coll * kDeg;
             o.cyclicSine = cycS * kDeg;
             o.cyclicCosine = cycC * kDeg;
-            if (rotor->count("--rpm") && !(rpm > 0))
-                throw rotorsim::UsageError("--rpm must be a positive rotor speed, got " + std::to_string(rpm));
             o.rotorSpeed = rpm > 0 ? rpm * 2 * 3.14159265358979323846 / 60 : -1;
             o.windSpeed = speed;
             o.shaftAngle = shaft * kDeg;

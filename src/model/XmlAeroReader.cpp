@@ -76,8 +76,8 @@ AirfoilDesc readAirfoilTable(Elem& e, const std::string& name) {
     if (a.alpha.front() > -kPi + 1e-9 || a.alpha.back() < kPi - 1e-9)
         e.fail("airfoil table '" + file + "' must span alpha -180..180 deg (it is wrapped around)");
     if (a.alpha.front() < -kPi - 1e-9 || a.alpha.back() > kPi + 1e-9)
-        e.fail("airfoil table '" + file + "' has angles of attack beyond +/-180 deg (" + std::to_string(a.alpha.back()) +
-               " rad): a table in degrees needs alpha_unit=\"deg\"");
+        e.fail("airfoil table '" + file + "' has angles of attack beyond +/-180 deg (up to " +
+               std::to_string(std::max(-a.alpha.front(), a.alpha.back())) + " rad): a table in degrees needs alpha_unit=\"deg\"");
     return a;
 }
 

@@ -69,8 +69,9 @@ Table1 readTable(Elem& e, const Dim& xDim, const Dim& yDim) {
     if (t.x.size() < 2) e.fail("table '" + file + "' needs at least two rows");
     // an angle table (flow angles, wake skew) lives within +/-180 deg: larger values are degrees read
     // as radians (the default unit), not a table to interpolate silently
-    if (xDim == kAngle && std::max(std::fabs(t.x.front()), std::fabs(t.x.back())) > 3.14159265358979323846 + 1e-9)
-        e.fail("table '" + file + "' has angles up to " + std::to_string(std::max(std::fabs(t.x.front()), std::fabs(t.x.back()))) +
+    const double xMax = std::max(std::fabs(t.x.front()), std::fabs(t.x.back()));
+    if (xDim == kAngle && xMax > 3.14159265358979323846 + 1e-9)
+        e.fail("table '" + file + "' has angles up to " + std::to_string(xMax) +
                " rad, beyond 180 deg: a table in degrees needs x_unit=\"deg\"");
     return t;
 }

@@ -67,9 +67,10 @@ BaileyLoadsNow calcBaileyLoads(const Assembly& a, const BaileyRuntime& b, const 
     // (an axial vector: mirroring y turns x and z over) and in wind-hub axes
     const SimTK::Vec3 wH = ~X_GH.R() * mb.getBodyAngularVelocity(s);
     const double wx = dir * wH[0], wy = wH[1];
-    const double pw0 = in.mu > 1e-9 ? std::atan2(vy, vx) : 0.0, cw = std::cos(pw0), sw = std::sin(pw0);
-    in.hubRollRate = wx * cw + wy * sw;
-    in.hubPitchRate = -wx * sw + wy * cw;
+    const double pw = in.mu > 1e-9 ? std::atan2(vy, vx) : 0.0; // downwind direction in the ccw frame
+    const double c = std::cos(pw), sn = std::sin(pw);
+    in.hubRollRate = wx * c + wy * sn;
+    in.hubPitchRate = -wx * sn + wy * c;
     const aero::BaileyResult r = aero::solveBailey(b.params, in);
     const double V = vAir.norm();
     L.blockage = d.blockageHover * std::max(0.0, 1 - V / d.blockageVanishSpeed);
@@ -84,17 +85,14 @@ BaileyLoadsNow calcBaileyLoads(const Assembly& a, const BaileyRuntime& b, const 
     L.lambdaClimb = in.lambdaClimb;
     L.lambdaInduced = r.lambdaInduced;
     L.beta0 = r.beta0;
-    const double pw = in.mu > 1e-9 ? std::atan2(vy, vx) : 0.0; // downwind direction in the ccw frame
     L.psiDownwind = pw;
-    const double c = std::cos(pw), sn = std::sin(pw);
     L.beta1c = r.beta1c * c - r.beta1s * sn;
     L.beta1s = r.beta1c * sn + r.beta1s * c;
     // forces in the ccw frame: T along z, H downwind, Y to the advancing side
     const SimTK::Vec3 Fc(L.Hforce * c - L.Yforce * sn, L.Hforce * sn + L.Yforce * c, L.thrust);
-    // moments (pseudo-vector) in the ccw frame: centre-spring hub moment pulling the hub to the
-    // tip-path plane, N K (beta1s / 2, -beta1c / 2) in wind axes, and the air's torque -Q about the spin axis
-    const double Kb = d.flapSpring * d.blades / 2;
-    const double mxw = Kb * r.beta1s, myw = -Kb * r.beta1c;
+    // moments (pseudo-vector) in the ccw frame: the centre-spring hub moment (wind axes in the result)
+    // and the air's torque -Q about the spin axis
+    const double mxw = r.hubMomentX, myw = r.hubMomentY;
     const SimTK::Vec3 Mc(mxw * c - myw * sn, mxw * sn + myw * c, -L.torque);
     const SimTK::Vec3 F_H(Fc[0], dir * Fc[1], Fc[2]);
     const SimTK::Vec3 M_H = dir > 0 ? Mc : SimTK::Vec3(-Mc[0], Mc[1], -Mc[2]); // mirror of an axial vector

@@ -363,8 +363,7 @@ RotorLoadsNow calcRotorAero(const Assembly& a, const RotorRuntime& rt, const Sta
         case TipLossModel::None: break;
         case TipLossModel::Factor: {
             // no lift outboard of B R: the strip straddling B R keeps the fraction of its width inside
-            in.liftFactor = st.dr > 0 ? std::clamp((ar.desc.tipLossFactor * ar.radius - st.rInner) / st.dr, 0.0, 1.0)
-                                      : (rR > ar.desc.tipLossFactor ? 0.0 : 1.0);
+            in.liftFactor = std::clamp((ar.desc.tipLossFactor * ar.radius - st.rInner) / st.dr, 0.0, 1.0);
             break;
         }
         case TipLossModel::Prandtl: {

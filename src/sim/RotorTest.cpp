@@ -52,11 +52,10 @@ RotorTestResult runBaileyStand(const ModelDesc& model, const BaileyRotorDesc& d,
     r.lambdaInduced = b.lambdaInduced;
     r.lambdaTotal = b.lambda;
     r.mu = in.mu;
-    // centre-spring moment on the hub, N K (beta1s, -beta1c) / 2 in wind (= shaft) axes; a clockwise
-    // rotor is the mirror image (y flipped): its roll moment, an axial vector's x, changes sign
-    const double Kb = d.flapSpring * d.blades / 2;
-    r.hubRoll = d.direction * Kb * b.beta1s;
-    r.hubPitch = -Kb * b.beta1c;
+    // centre-spring moment on the hub in wind (= shaft) axes; a clockwise rotor is the mirror image
+    // (y flipped): its roll moment, an axial vector's x, changes sign
+    r.hubRoll = d.direction * b.hubMomentX;
+    r.hubPitch = b.hubMomentY;
     r.CMx = r.hubRoll / (norm * d.radius);
     r.CMy = r.hubPitch / (norm * d.radius);
     r.figureOfMerit = r.CP > 0 && r.CT > 0 ? std::pow(r.CT, 1.5) / (std::sqrt(2.0) * r.CP) : 0;
