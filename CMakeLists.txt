@@ -121,10 +121,14 @@ add_library(rotorsim SHARED
   src/framework/Component.cpp
   src/sim/Assembly.cpp
   src/sim/Simulation.cpp
+  src/sim/SimulationHost.cpp
+  src/sim/SnapshotIO.cpp
   src/sim/Integrators.cpp
   src/sim/Recorder.cpp
   src/sim/RotorTest.cpp
   src/sim/RootHold.cpp
+  src/sim/HostLoads.cpp
+  src/capi/CApi.cpp
   src/scenario/Liftoff.cpp
   ${ROTORSIM_COMPONENTS}
   $<TARGET_OBJECTS:rotorsim_model>
@@ -159,6 +163,30 @@ set_target_properties(rotorsim_cli PROPERTIES OUTPUT_NAME rotorsim)
 target_link_libraries(rotorsim_cli PRIVATE rotorsim CLI11::CLI11 nlohmann_json::nlohmann_json)
 # the trim sweep's plot script (an installed rotorsim finds it in share/rotorsim/scripts; ROTORSIM_SCRIPTS overrides)
 target_compile_definitions(rotorsim_cli PRIVATE ROTORSIM_SCRIPTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scripts")
+
+# --- FMI 2.0 co-simulation FMU (docs/embedding.md): target fmu, build/rotorsim.fmu ------------------
+# binaries/linux64/rotorsim.so finds librotorsim beside it through its $ORIGIN rpath; the models are
+# its resources; modelDescription.xml is written from the FMU's variable table (fmu/FmuVariables.cpp).
+add_library(rotorsim_fmu MODULE fmu/RotorsimFmu.cpp fmu/FmuVariables.cpp)
+set_target_properties(rotorsim_fmu PROPERTIES PREFIX "" OUTPUT_NAME rotorsim
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fmu/binaries/linux64
+  BUILD_RPATH "$ORIGIN" INSTALL_RPATH "$ORIGIN" BUILD_WITH_INSTALL_RPATH ON)
+target_link_libraries(rotorsim_fmu PRIVATE rotorsim)
+target_link_options(rotorsim_fmu PRIVATE -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/fmu/exports.map)
+set_property(TARGET rotorsim_fmu APPEND PROPERTY LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fmu/exports.map)
+add_executable(describe_fmu fmu/DescribeFmu.cpp fmu/FmuVariables.cpp)
+target_link_libraries(describe_fmu PRIVATE rotorsim)
+file(GLOB ROTORSIM_MODEL_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/models/*)
+add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/rotorsim.fmu
+  COMMAND describe_fmu ${CMAKE_CURRENT_SOURCE_DIR}/models/uh60a.xml fmu/modelDescription.xml
+  COMMAND ${CMAKE_COMMAND} -E rm -rf fmu/resources
+  COMMAND ${CMAKE_COMMAND} -E copy_directory ${CMAKE_CURRENT_SOURCE_DIR}/models fmu/resources/models
+  COMMAND ${CMAKE_COMMAND} -E copy $<TARGET_SONAME_FILE:rotorsim> fmu/binaries/linux64/
+  COMMAND ${CMAKE_COMMAND} -E chdir fmu ${CMAKE_COMMAND} -E tar cf ../rotorsim.fmu --format=zip modelDescription.xml binaries resources
+  DEPENDS rotorsim_fmu describe_fmu rotorsim ${ROTORSIM_MODEL_FILES}
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+  COMMENT "Packing rotorsim.fmu")
+add_custom_target(fmu ALL DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/rotorsim.fmu)
 
 if(ROTORSIM_BUILD_TESTS)
   enable_testing()

@@ -2,6 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <istream>
+#include <ostream>
 
 namespace rotorsim::aero {
 
@@ -43,6 +47,35 @@ std::array<double, 3> DrydenTurbulence::step(double dt, double airspeed) {
         m_out[k + 1] = m_p.sigma[k + 1] * y / std::sqrt(std::max(var, 1e-300));
     }
     return m_out;
+}
+
+namespace {
+void putBits(std::ostream& o, double v) {
+    std::uint64_t b;
+    std::memcpy(&b, &v, sizeof b);
+    o << b << ' ';
+}
+double getBits(std::istream& i) {
+    std::uint64_t b = 0;
+    i >> b;
+    double v;
+    std::memcpy(&v, &b, sizeof v);
+    return v;
+}
+} // namespace
+
+void DrydenTurbulence::save(std::ostream& o) const {
+    for (double v : {m_p.sigma[0], m_p.sigma[1], m_p.sigma[2], m_p.length[0], m_p.length[1], m_p.length[2], m_u, m_x[0][0], m_x[0][1],
+                     m_x[1][0], m_x[1][1], m_out[0], m_out[1], m_out[2]})
+        putBits(o, v);
+    o << m_p.seed << ' ' << m_rng << ' ' << m_n;
+}
+
+void DrydenTurbulence::load(std::istream& i) {
+    for (double* v : {&m_p.sigma[0], &m_p.sigma[1], &m_p.sigma[2], &m_p.length[0], &m_p.length[1], &m_p.length[2], &m_u, &m_x[0][0],
+                      &m_x[0][1], &m_x[1][0], &m_x[1][1], &m_out[0], &m_out[1], &m_out[2]})
+        *v = getBits(i);
+    i >> m_p.seed >> m_rng >> m_n;
 }
 
 } // namespace rotorsim::aero

@@ -10,6 +10,7 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <iosfwd>
 #include <random>
 
 namespace rotorsim::aero {
@@ -26,6 +27,10 @@ public:
     /// Advance by dt [s] at airspeed V [m/s] (V floored at 1 m/s); returns (u, v, w) [m/s].
     std::array<double, 3> step(double dt, double airspeed);
     const std::array<double, 3>& get() const { return m_out; }
+    /// Its whole state (parameters, filter states, random generator) as text and back, exactly
+    /// (doubles as their bit patterns): the FMU's serialized states carry it.
+    void save(std::ostream& o) const;
+    void load(std::istream& i);
 
 private:
     DrydenParams m_p;

@@ -20,3 +20,5 @@ export LD_LIBRARY_PATH="$PWD/build/stage/lib" ROTORSIM_PLUGIN_PATH="$PWD/build/p
 build/plugins-example/check_two_dof examples/plugins/two_dof/two_dof.xml
 build/plugins-example/check_blade_damage examples/plugins/blade_damage/uh60a_stand.xml
 echo "examples: 3 passed, 0 failed"
+# the host layer against the installed package: C++ host API, C API from C and Python, the FMU
+env -u ROTORSIM_PLUGIN_PATH tests/host/run.sh

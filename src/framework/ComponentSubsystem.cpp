@@ -83,6 +83,7 @@ void ComponentSubsystem::copyDiscreteVariables(const State& from, State& to) con
 
 const std::vector<std::string>& ComponentSubsystem::getStateNames() const { return m_data->zNames; }
 int ComponentSubsystem::getNumParams() const { return static_cast<int>(m_data->initialParams.size()); }
+int ComponentSubsystem::getNumDiscreteVariables() const { return m_data->numDiscrete; }
 
 } // namespace rotorsim::framework
 

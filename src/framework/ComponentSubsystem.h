@@ -32,6 +32,8 @@ public:
     SimTK::SubsystemIndex getIndex() const { return getMySubsystemIndex(); }
     const std::vector<std::string>& getStateNames() const;
     int getNumParams() const;
+    /// Discrete variables of this subsystem (0 .. n-1): the parameters' vector, then the components'.
+    int getNumDiscreteVariables() const;
 
     struct Data;
 

@@ -29,6 +29,7 @@ struct RigidBodyState {
     Vec3 w_GB_B;                              ///< angular velocity p, q, r [rad/s]
     Vec3 a_GC_B;                              ///< acceleration of C in body axes (inertial) [m/s^2]
     Vec3 b_GB_B;                              ///< angular acceleration in body axes [rad/s^2]
+    Vec3 a_GM_G;                              ///< acceleration of the system's mass centre M in ground [m/s^2]
     double loadFactor = 1;                    ///< n_z = -(a - g)_z / g, body axes (1 in level flight)
     Vec3 v_air_B;                             ///< velocity of C relative to the air, body axes [m/s]
     double airspeed = 0;                      ///< true airspeed [m/s]

@@ -36,6 +36,16 @@ struct SimulationOptions {
     bool mergeCoincidentHinges = true;
 };
 
+/// A load a host program applies to a part (Simulation::setExternalLoad): a force through a point
+/// of the part and a pure moment. Frames: P the part's own frame (the frame its mass properties and
+/// joints are given in, docs/model-format.md), G ground (north, east, down).
+struct ExternalLoad {
+    Vec3 force;            ///< [N]
+    Vec3 moment;           ///< pure moment, added to the force's own moment about the part [N m]
+    Vec3 p_PX_P;           ///< point of application X from the part's origin, part frame [m]
+    bool partAxes = false; ///< force and moment in P (they turn with the part); else in G
+};
+
 /// Summary of one fixed-step run, for benchmarks.
 struct StepTiming {
     long steps = 0;
@@ -60,6 +70,14 @@ public:
     void advanceTo(double t);
     /// Run to t, timing every step.
     StepTiming runTimed(double t);
+    /// One host frame: step the model at its own step until the host's clock, advanced by
+    /// \p hostDt [s], is reached. The rule where a frame is not a whole number of steps: the host
+    /// clock is kept exactly (no drift) and the model is stepped while its time is more than half
+    /// a step behind it, so the state returned is within half a model step of the frame's end
+    /// (a frame of 1/60 s over a 1/420 s step is always 7 steps). The host clock starts at the
+    /// model's time and follows it again after step(), advanceTo(), restore() or reset().
+    /// Returns the number of model steps taken.
+    int advance(double hostDt);
 
     double getTime() const;
     double getStepSize() const;
@@ -100,6 +118,18 @@ public:
     double getControl(const std::string& name) const;
     /// Every writable property (inputs and parameters).
     std::vector<std::string> getControlNames() const;
+
+    // --- the host's loads and air (held until changed; part of a snapshot) ---
+    /// Apply \p load to \p part (replacing what was applied to it), from the next step on.
+    /// UsageError for an unknown part, a massless hinge part merged into its child's mobilizer
+    /// (no body of its own), a part fixed to ground, or non-finite values.
+    void setExternalLoad(const std::string& part, const ExternalLoad& load);
+    void clearExternalLoad(const std::string& part);
+    void clearExternalLoads();
+    /// The steady wind in ground axes, north, east, down [m/s] (atmosphere/wind_* properties;
+    /// gusts: atmosphere/gust_*, turbulence: atmosphere/turbulence/*).
+    void setWind(const Vec3& wind_G);
+    Vec3 getWind() const;
 
     /// Change a part's mass properties while running (ice, tip-cap loss).
     /// Time and state are kept.
@@ -166,6 +196,11 @@ public:
     /// The whole state; restore() returns to it (time included). The CSV file is not rewound.
     Snapshot snapshot() const;
     void restore(const Snapshot& s);
+    /// A snapshot as bytes and back (the FMU's serialized states): exact (a restored run repeats
+    /// the saved one bit for bit) and private to this build and this model (UsageError for bytes
+    /// of another model or version, or a component keeping a value type rotorsim cannot write).
+    std::vector<char> serializeSnapshot(const Snapshot& s) const;
+    Snapshot deserializeSnapshot(const std::vector<char>& bytes) const;
     /// Back to the state the simulation started in (the initial snapshot).
     void reset();
     /// The continuous state as one vector: every generalized coordinate q (a free root's

@@ -20,6 +20,9 @@ Assembly::Assembly(const ModelDesc& model, bool merge) : m_model(model), matter(
     buildTree(merge);
     buildRotorStructures();
     buildComponents();
+    hostLoads = new HostLoads(matter); // owned by the Force handle
+    Force::Custom(forces, hostLoads);
+    forceNames.push_back("host loads");
     addHubHolds();
     system.realizeTopology();
 }

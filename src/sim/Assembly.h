@@ -12,6 +12,7 @@
 #include "rotorsim/Model.h"
 #include "rotorsim/plugin/Component.h"
 #include "sim/RootHold.h"
+#include "sim/HostLoads.h"
 
 #include <Simbody.h>
 
@@ -68,6 +69,8 @@ public:
     /// Per rotor (parallel to rotors): a disabled steady-speed motion of its hub, to hold the
     /// rotor speed in trim; empty handle where the hub already has a motion (prescribed drive).
     std::vector<SimTK::Motion::Steady> hubHolds;
+    /// Loads the host applies (Simulation::setExternalLoad); owned by its Force::Custom.
+    HostLoads* hostLoads = nullptr;
 
 private:
     void buildTree(bool merge);
