@@ -125,6 +125,7 @@ add_library(rotorsim SHARED
   src/sim/Recorder.cpp
   src/sim/RotorTest.cpp
   src/sim/RootHold.cpp
+  src/sim/RealTime.cpp
   src/scenario/Liftoff.cpp
   ${ROTORSIM_COMPONENTS}
   $<TARGET_OBJECTS:rotorsim_model>
@@ -153,10 +154,25 @@ add_library(rotorsim::plugin ALIAS rotorsim_plugin)
 set_target_properties(rotorsim PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
 add_library(rotorsim::rotorsim ALIAS rotorsim)
 
+# --- adapters (docs/adapters.md): shared memory, console, FlightGear output. Plain C++ on the public
+# API and the registry, kept out of the core dynamics: the CLI links them and registers their kinds ---
+find_package(Threads REQUIRED)
+add_library(rotorsim_adapters STATIC
+  src/adapters/AdapterKinds.cpp
+  src/adapters/AdapterSet.cpp
+  src/adapters/SharedMemory.cpp
+  src/adapters/Console.cpp
+  src/adapters/FlightGear.cpp
+  src/adapters/Geodetic.cpp
+)
+target_include_directories(rotorsim_adapters PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(rotorsim_adapters PUBLIC rotorsim Threads::Threads)
+
 # --- CLI: uses only the public API -----------------------------------------
-add_executable(rotorsim_cli src/cli/main.cpp src/cli/FlightTestCommands.cpp src/cli/FreqrespCommand.cpp src/cli/TrimCommands.cpp)
+add_executable(rotorsim_cli src/cli/main.cpp src/cli/FlightTestCommands.cpp src/cli/FreqrespCommand.cpp src/cli/TrimCommands.cpp
+  src/cli/RealTimeRun.cpp)
 set_target_properties(rotorsim_cli PROPERTIES OUTPUT_NAME rotorsim)
-target_link_libraries(rotorsim_cli PRIVATE rotorsim CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(rotorsim_cli PRIVATE rotorsim rotorsim_adapters CLI11::CLI11 nlohmann_json::nlohmann_json)
 # the trim sweep's plot script (an installed rotorsim finds it in share/rotorsim/scripts; ROTORSIM_SCRIPTS overrides)
 target_compile_definitions(rotorsim_cli PRIVATE ROTORSIM_SCRIPTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scripts")
 

@@ -39,10 +39,11 @@ set(ROTORSIM_TESTS
   test_heave
   test_trim
   test_sweep
+  test_adapters
 )
 # tests that fly the 2-DOF example plugin's model: the plugin from the tree's plugin directory
 set(ROTORSIM_TEST_PLUGIN_DIR ${CMAKE_BINARY_DIR}/plugins)
-set(ROTORSIM_PLUGIN_TESTS test_scripts test_freqresp)
+set(ROTORSIM_PLUGIN_TESTS test_scripts test_freqresp test_adapters)
 
 # the plain-C++ models the tests check alone (aero/, src/systems/): the shared library does not export
 # them, so the tests link their own copy
@@ -99,3 +100,6 @@ target_compile_definitions(test_plugins PRIVATE ROTORSIM_TEST_PLUGIN_DIR="${ROTO
 add_dependencies(test_trim rotorsim_cli)
 add_dependencies(test_sweep rotorsim_cli)
 target_link_libraries(test_sweep PRIVATE nlohmann_json::nlohmann_json)
+# the adapters (docs/adapters.md): the CLI with the blade-damage plugin, the Python tool, WGS-84 helpers
+target_link_libraries(test_adapters PRIVATE rotorsim_adapters)
+add_dependencies(test_adapters rotorsim_cli blade_damage)

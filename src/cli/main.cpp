@@ -2,6 +2,7 @@
 #include <chrono>
 #include <unistd.h>
 #include "cli/FlightTestCommands.h"
+#include "cli/RealTimeRun.h"
 #include "cli/TrimCommands.h"
 #include "rotorsim/Error.h"
 #include "rotorsim/Math.h"
@@ -156,7 +157,7 @@ int diverged(rotorsim::Simulation& sim, const rotorsim::DivergenceError& e, cons
     return 3;
 }
 
-int cmdRun(const Common& o) {
+int cmdRun(const Common& o, const rotorsim::cli::RealTimeArgs& rt) {
     rotorsim::ModelDesc desc = loadModel(o);
     const double span = o.duration >= 0 ? o.duration : desc.settings.duration;
     const double step = o.dt > 0 ? o.dt : desc.settings.dt;
@@ -168,7 +169,9 @@ int cmdRun(const Common& o) {
     printWarnings(sim);
     applySets(sim, o);
     try {
-        sim.advanceTo(span);
+        // host frames only for --realtime and the adapters: a plain run steps straight to the end
+        if (rotorsim::cli::runsInFrames(rt, desc)) rotorsim::cli::runFrames(sim, desc, span, rt);
+        else sim.advanceTo(span);
     } catch (const rotorsim::DivergenceError& e) {
         return diverged(sim, e, opts.csvPath);
     }
@@ -435,6 +438,8 @@ void checkNumbers(CLI::App* sc, const Common& o) {
 } // namespace
 
 int main(int argc, char** argv) {
+    // the adapters' model-file elements (<shared_memory>, <console>, <flightgear>) for every subcommand
+    rotorsim::cli::registerAdapters();
     CLI::App app{"rotorsim: blade-element rotorcraft flight mechanics on a Simbody multibody tree"};
     app.require_subcommand(1);
     Common o;
@@ -447,6 +452,8 @@ int main(int argc, char** argv) {
     run->add_option("--out", o.out, "CSV output file (default: MODELNAME.csv)");
     run->add_option("--mass-change", o.massChanges,
                     "change a part's mass while running: T:PART:MASS[:CX,CY,CZ[:IXX,IYY,IZZ]] (SI, part frame); repeatable");
+    rotorsim::cli::RealTimeArgs realTime;
+    rotorsim::cli::addRealTimeOptions(run, realTime);
     auto* bench = app.add_subcommand("bench", "time a fixed-step run: wall_s, sim_s, rtf, us_per_step, p99_us_per_step");
     addModelOptions(bench, o);
     bench->add_option("--duration", o.duration, "simulated time [s] (default 2)");
@@ -490,7 +497,7 @@ int main(int argc, char** argv) {
     try {
         CLI::App* sc = app.get_subcommands().front();
         checkNumbers(sc, o);
-        if (run->parsed()) return cmdRun(o);
+        if (run->parsed()) return cmdRun(o, realTime);
         if (bench->parsed()) return cmdBench(o);
         if (liftoff->parsed()) return cmdLiftoff(o);
         if (props->parsed()) return cmdProps(o, glob, markdown);
