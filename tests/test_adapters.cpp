@@ -12,6 +12,7 @@
 
 #include <arpa/inet.h>
 #include <netinet/in.h>
+#include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
 #include <spawn.h>
@@ -264,6 +265,16 @@ std::array<double, 3> ecefOfNed(double lat, double lon, double h, double n, doub
     return o;
 }
 
+/// Removes the temporary directory when the tests are done.
+class TempCleanup : public ::testing::Environment {
+public:
+    void TearDown() override {
+        std::error_code ec;
+        fs::remove_all(tempDir(), ec);
+    }
+};
+const auto* const kCleanup = ::testing::AddGlobalTestEnvironment(new TempCleanup);
+
 // float precision: a float carries 24 bits (2^-23 relative spacing; half of it is the rounding)
 constexpr double kFloatEps = 1.0 / (1 << 23);
 
@@ -441,7 +452,7 @@ TEST(SharedMemoryAdapter, TheInstructorToolWritesAMalfunctionAndAControlAndReads
     const std::string model = instructorModel(segment);
     const std::string csv = (tempDir() / "shm.csv").string();
     Child c = Child::spawn({ROTORSIM_CLI, "run", model, "--realtime", "--duration", "4", "--out", csv, "--output-interval", "0",
-                            "--channels", "malfunction/*,rotor/main/theta0_rad"},
+                            "--channels", "simulation/time_s,malfunction/*,rotor/main/theta0_rad"},
                            false);
     ASSERT_GT(c.pid, 0);
     // the published rotor speed: the stand's prescribed 27 rad/s of the model file
@@ -463,13 +474,14 @@ TEST(SharedMemoryAdapter, TheInstructorToolWritesAMalfunctionAndAControlAndReads
     // at t_F + 1/60 when the write came after F+1 had started - and applied by its first step. The
     // CSV (every step) shows when: no later than t_F + 1/60 s + one 1 ms step.
     const Csv t = readCsv(csv);
-    const size_t cT = t.col("time_s"), cA = t.col("malfunction/blade_tip_loss_applied"), cC = t.col("rotor/main/theta0_rad");
+    const size_t cT = t.col("simulation/time_s"), cA = t.col("malfunction/blade_tip_loss_applied"), cC = t.col("rotor/main/theta0_rad");
     double tApplied = -1, tCollective = -1;
     for (const auto& r : t.rows) {
         if (tApplied < 0 && r[cA] >= 1) tApplied = r[cT];
         if (tCollective < 0 && r[cC] == 0.15) tCollective = r[cT];
     }
     const double frame = 1.0 / 60, step = 0.001, slack = 1e-9;
+    std::printf("written after t_F = %.4f s; malfunction applied at %.4f s, collective at %.4f s\n", tWrite, tApplied, tCollective);
     EXPECT_GT(tApplied, tWrite - slack);
     EXPECT_LE(tApplied, tWrite + frame + step + slack) << "t_F " << tWrite;
     EXPECT_GT(tCollective, tWrite - step - slack); // the row of the step after the write

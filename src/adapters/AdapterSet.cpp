@@ -34,7 +34,11 @@ std::shared_ptr<const FlightGearDesc> flightGear(const ModelDesc& model, const A
         throw UsageError("--flightgear-rate and --flightgear-origin need --flightgear udp:HOST:PORT (or a <flightgear> in the model)");
     auto d = std::make_shared<FlightGearDesc>(file ? *file : FlightGearDesc{});
     if (!file) d->kind = "flightgear";
-    if (!cli.flightgearAddress.empty()) d->address = parseUdpAddress(cli.flightgearAddress);
+    if (!cli.flightgearAddress.empty()) try {
+            d->address = parseUdpAddress(cli.flightgearAddress);
+        } catch (const UsageError& e) {
+            throw UsageError(std::string("--flightgear: ") + e.what());
+        }
     if (cli.flightgearRate) {
         if (!(*cli.flightgearRate > 0 && *cli.flightgearRate <= 1000)) throw UsageError("--flightgear-rate must be in (0, 1000] Hz");
         d->rate = *cli.flightgearRate;
