@@ -129,7 +129,8 @@ class Segment:
             struct.pack_into("=Q", self.m, o + 56, wseq + 1)  # odd: being written
             self.m[o + 48:o + 56] = raw                        # one aligned 8-byte copy
             struct.pack_into("=Q", self.m, o + 56, wseq + 2)
-        return snap["frame"], snap["time_s"]
+        after = self.snapshot()
+        return snap["frame"], snap["time_s"], after["frame"], after["time_s"]
 
 
 def parse_condition(text):
@@ -189,7 +190,7 @@ def interactive(seg):
             elif words[0] == "get":
                 show(seg, words[1:], False)
             elif words[0] == "set":
-                print("written after frame %d (t = %.4f s)" % seg.write(words[1:]))
+                print("written after frame %d (t = %.4f s)" % seg.write(words[1:])[:2])
             else:
                 print("error: unknown command '%s'" % words[0])
         except Usage as e:
@@ -217,8 +218,11 @@ def main():
         if a.command == "set":
             if not a.args:
                 raise Usage("set: expected NAME=VALUE ...")
-            frame, t = seg.write(a.args)
-            print(json.dumps({"written_after_frame": frame, "time_s": t}) if a.json else "written after frame %d (t = %.4f s)" % (frame, t))
+            frame, t, frame_after, t_after = seg.write(a.args)
+            if a.json:  # the frames published just before and just after the write
+                print(json.dumps({"written_after_frame": frame, "time_s": t, "frame_after": frame_after, "time_after_s": t_after}))
+            else:
+                print("written after frame %d (t = %.4f s)" % (frame, t))
             return 0
         if len(a.args) != 1:
             raise Usage("wait: expected one condition, e.g. 'ROTOR_SPEED>=27'")

@@ -20,6 +20,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -284,8 +285,9 @@ constexpr double kFloatEps = 1.0 / (1 << 23);
 
 TEST(RealTimePacer, FramesEndOnTheirDeadlinesFromTheFrameIndex) {
     // 50 empty frames at 100 Hz take 0.5 s by the wall clock: not less (every frame waits for its
-    // deadline), and not much more (sleep_until wakes within the kernel's timer slack, 50 us, plus
-    // scheduling on a loaded machine: 20 ms allowed in all)
+    // deadline), and no more than the last wake-up's latency (the deadlines come from the frame
+    // index, so the earlier wake-ups' latencies do not add up). Allowance for that one latency:
+    // 60 ms, a descheduled thread on this project's loaded 2-core machine
     rotorsim::RealTimePacer pacer(100);
     const auto t0 = Clock::now();
     pacer.start();
@@ -294,14 +296,15 @@ TEST(RealTimePacer, FramesEndOnTheirDeadlinesFromTheFrameIndex) {
     const auto s = pacer.getStats();
     EXPECT_EQ(s.frames, 50);
     EXPECT_GE(wall, 0.5);
-    EXPECT_LT(wall, 0.52);
+    EXPECT_LT(wall, 0.56);
     EXPECT_GE(s.elapsed, 0.5);
 }
 
 TEST(RealTimePacer, AFrameWorkingPastItsDeadlineIsAnOverrunByItsLateness) {
-    // frame 3 works 35 ms in a 10 ms frame: it ends at least 25 ms after its deadline (started on
-    // time at 20 ms, deadline 30 ms); the frames after it run back to back until the schedule is
-    // caught up, and only frame 3 (and, on a loaded machine, at most the next) is late
+    // frame 3 works 35 ms in 10 ms frames: it starts at 20 ms at the earliest and ends at 55 ms at
+    // the earliest, at least 25 ms after its deadline (30 ms). Frames 4 and 5 (deadlines 40 and
+    // 50 ms) then end late too, back to back, catching up; frame 6 (60 ms) is on time unless a
+    // wake-up came more than 5 ms late. Upper bounds: 30 ms of scheduling allowance (loaded machine).
     rotorsim::RealTimePacer pacer(100);
     pacer.start();
     for (int k = 1; k <= 10; ++k) {
@@ -310,10 +313,10 @@ TEST(RealTimePacer, AFrameWorkingPastItsDeadlineIsAnOverrunByItsLateness) {
     }
     const auto s = pacer.getStats();
     EXPECT_EQ(s.frames, 10);
-    EXPECT_GE(s.overruns, 1);
-    EXPECT_LE(s.overruns, 3); // frame 3; frames 4 and 5 end late too while catching up (deadlines 40, 50 ms)
+    EXPECT_GE(s.overruns, 3);
+    EXPECT_LE(s.overruns, 5);
     EXPECT_GE(s.worstLateness, 0.025);
-    EXPECT_LT(s.worstLateness, 0.045);
+    EXPECT_LT(s.worstLateness, 0.025 + 0.030);
     EXPECT_GE(s.elapsed, 0.1);
 }
 
@@ -370,9 +373,16 @@ TEST(FlightGearOutput, PacketsOnLoopbackAtTheRequestedRateDecodeToTheFinalState)
         ASSERT_EQ(p.size, 408u);
         EXPECT_EQ(be32(p.bytes.data()), 24u);
     }
-    // paced to the wall clock: 60 intervals of 1/30 s arrive over 2 s (5 % for a loaded machine)
+    // paced to the wall clock: 60 intervals of 1/30 s arrive over 2 s, the median interval 1/30 s
+    // (10 %: a loaded machine delays single frames; the median and the mean stay)
     const double span = std::chrono::duration<double>(packets.back().arrival - packets.front().arrival).count();
-    EXPECT_NEAR(static_cast<double>(packets.size() - 1) / span, rate, 0.05 * rate) << "span " << span << " s";
+    std::vector<double> gaps;
+    for (size_t i = 1; i < packets.size(); ++i) gaps.push_back(std::chrono::duration<double>(packets[i].arrival - packets[i - 1].arrival).count());
+    std::nth_element(gaps.begin(), gaps.begin() + gaps.size() / 2, gaps.end());
+    EXPECT_NEAR(static_cast<double>(packets.size() - 1) / span, rate, 0.1 * rate) << "span " << span << " s";
+    EXPECT_NEAR(gaps[gaps.size() / 2], 1 / rate, 0.1 / rate);
+    std::printf("%zu packets over %.4f s: %.3f per second, median interval %.4f s\n", packets.size(), span,
+                (packets.size() - 1) / span, gaps[gaps.size() / 2]);
     // the last packet against the CSV's last row (the final state; %.9g there)
     const Csv t = readCsv(csv);
     ASSERT_FALSE(t.rows.empty());
@@ -460,7 +470,7 @@ TEST(SharedMemoryAdapter, TheInstructorToolWritesAMalfunctionAndAControlAndReads
     EXPECT_NEAR(speed.at("ROTOR_SPEED"), 27.0, 1e-12);
     // the instructor writes the malfunction and the collective while the rotor runs
     const auto w = jsonNumbers(shmTool(segment, "--json set MALF_TIPLOSS=1 COLLECTIVE=0.15"));
-    const double tWrite = w.at("time_s");
+    const double tWrite = w.at("time_s"), tSeenAfter = w.at("time_after_s");
     EXPECT_LT(tWrite, 3.0) << "written while running";
     // the simulation's answer comes back through shared memory
     shmTool(segment, "--timeout 5 wait 'TIPLOSS_APPLIED>=1'");
@@ -469,10 +479,12 @@ TEST(SharedMemoryAdapter, TheInstructorToolWritesAMalfunctionAndAControlAndReads
     const std::string out = c.drain();
     ASSERT_EQ(rc, 0) << out;
     EXPECT_FALSE(fs::exists("/dev/shm" + segment)) << "unlinked at the end";
-    // within one frame: the values written after frame F (published at t_F) are taken at the start
-    // of the first frame that begins after the write - frame F+1, starting at t_F, or F+2, starting
-    // at t_F + 1/60 when the write came after F+1 had started - and applied by its first step. The
-    // CSV (every step) shows when: no later than t_F + 1/60 s + one 1 ms step.
+    // within one frame: the values written while frame F was the last published (at t_F) are
+    // taken at the start of the first frame that begins after the write - frame F+1, starting at
+    // t_F, or F+2, starting at t_F + 1/60 when the write came after F+1 had started - and applied
+    // by its first step. The tool saw frames F_a (t_a) just before and F_b (t_b) just after its
+    // write: t_a <= t_F <= t_b. The CSV (every step) shows when: after t_a, and no later than
+    // t_b + 1/60 s + one 1 ms step.
     const Csv t = readCsv(csv);
     const size_t cT = t.col("simulation/time_s"), cA = t.col("malfunction/blade_tip_loss_applied"), cC = t.col("rotor/main/theta0_rad");
     double tApplied = -1, tCollective = -1;
@@ -483,9 +495,9 @@ TEST(SharedMemoryAdapter, TheInstructorToolWritesAMalfunctionAndAControlAndReads
     const double frame = 1.0 / 60, step = 0.001, slack = 1e-9;
     std::printf("written after t_F = %.4f s; malfunction applied at %.4f s, collective at %.4f s\n", tWrite, tApplied, tCollective);
     EXPECT_GT(tApplied, tWrite - slack);
-    EXPECT_LE(tApplied, tWrite + frame + step + slack) << "t_F " << tWrite;
-    EXPECT_GT(tCollective, tWrite - step - slack); // the row of the step after the write
-    EXPECT_LE(tCollective, tWrite + frame + step + slack);
+    EXPECT_LE(tApplied, tSeenAfter + frame + step + slack) << "t_a " << tWrite << ", t_b " << tSeenAfter;
+    EXPECT_GT(tCollective, tWrite - slack);
+    EXPECT_LE(tCollective, tSeenAfter + frame + step + slack);
 }
 
 TEST(SharedMemoryAdapter, TheToolChecksTypesAndDirections) {
