@@ -13,12 +13,36 @@
 
 #include <algorithm>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <sstream>
 
 namespace rotorsim::cli {
 
 namespace {
+
+volatile std::sig_atomic_t g_interrupted = 0;
+extern "C" void onInterrupt(int) { g_interrupted = 1; }
+
+/// SIGINT and SIGTERM end the run after the current frame (the adapters close: the shared memory is
+/// unlinked, the console's thread joined); the previous handlers come back at the end.
+class InterruptGuard {
+public:
+    InterruptGuard() {
+        g_interrupted = 0;
+        m_int = std::signal(SIGINT, onInterrupt);
+        m_term = std::signal(SIGTERM, onInterrupt);
+    }
+    ~InterruptGuard() {
+        std::signal(SIGINT, m_int);
+        std::signal(SIGTERM, m_term);
+    }
+    bool interrupted() const { return g_interrupted != 0; }
+
+private:
+    void (*m_int)(int);
+    void (*m_term)(int);
+};
 
 adapters::Geodetic parseOrigin(const std::string& text) {
     std::vector<double> v;
@@ -70,7 +94,7 @@ bool runsInFrames(const RealTimeArgs& a, const ModelDesc& model) {
     return false;
 }
 
-void runFrames(Simulation& sim, const ModelDesc& model, double endTime, const RealTimeArgs& a) {
+bool runFrames(Simulation& sim, const ModelDesc& model, double endTime, const RealTimeArgs& a) {
     RealTimePacer pacer(a.frameRate);
     const double rate = std::isnan(a.flightgearRate) ? 60 : a.flightgearRate;
     if ((!a.flightgear.empty() || !std::isnan(a.flightgearRate)) && rate > a.frameRate * (1 + 1e-12))
@@ -80,9 +104,10 @@ void runFrames(Simulation& sim, const ModelDesc& model, double endTime, const Re
     const double t0 = sim.getTime(), frame = pacer.getFramePeriod();
     // frames of 1/rate; the last one ends at endTime (shorter when the duration is not a whole number of frames)
     const long n = std::max(0L, static_cast<long>(std::ceil((endTime - t0) / frame - 1e-9)));
+    InterruptGuard interrupt;
     set.start(sim);
     pacer.start();
-    for (long k = 1; k <= n; ++k) {
+    for (long k = 1; k <= n && !interrupt.interrupted(); ++k) {
         set.beforeFrame(sim);
         sim.advanceTo(std::min(t0 + static_cast<double>(k) * frame, endTime));
         set.afterFrame(sim);
@@ -90,6 +115,7 @@ void runFrames(Simulation& sim, const ModelDesc& model, double endTime, const Re
     }
     set.finish(sim);
     if (a.realtime) report(pacer.getStats(), a.frameRate, sim.getTime() - t0);
+    return !interrupt.interrupted();
 }
 
 } // namespace rotorsim::cli

@@ -27,7 +27,8 @@ void registerAdapters();
 /// True when the run goes frame by frame: --realtime, --flightgear or an adapter in the model.
 bool runsInFrames(const RealTimeArgs& a, const ModelDesc& model);
 /// Fly to \p endTime in frames of 1/frameRate (paced with --realtime), the adapters between frames;
-/// prints the real-time report. Throws what the simulation throws (DivergenceError ...).
-void runFrames(Simulation& sim, const ModelDesc& model, double endTime, const RealTimeArgs& a);
+/// prints the real-time report. False when SIGINT or SIGTERM ended the run early (after a whole
+/// frame, the adapters closed). Throws what the simulation throws (DivergenceError ...).
+bool runFrames(Simulation& sim, const ModelDesc& model, double endTime, const RealTimeArgs& a);
 
 } // namespace rotorsim::cli

@@ -170,8 +170,12 @@ int cmdRun(const Common& o, const rotorsim::cli::RealTimeArgs& rt) {
     applySets(sim, o);
     try {
         // host frames only for --realtime and the adapters: a plain run steps straight to the end
-        if (rotorsim::cli::runsInFrames(rt, desc)) rotorsim::cli::runFrames(sim, desc, span, rt);
-        else sim.advanceTo(span);
+        if (!rotorsim::cli::runsInFrames(rt, desc)) sim.advanceTo(span);
+        else if (!rotorsim::cli::runFrames(sim, desc, span, rt)) {
+            sim.flush();
+            std::cerr << "rotorsim: interrupted at t = " << sim.getTime() << " s; output so far kept in " << opts.csvPath << "\n";
+            return 130;
+        }
     } catch (const rotorsim::DivergenceError& e) {
         return diverged(sim, e, opts.csvPath);
     }
