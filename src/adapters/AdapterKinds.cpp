@@ -154,8 +154,8 @@ ComponentKind flightGearKind() {
                 "</flightgear>";
     k.settings = {{"@address", "", "required", "udp:HOST:PORT", "where the packets go"},
                   {"rate", "Hz", "60", "(0, 1000]", "packets per second"},
-                  {"origin_latitude", "rad", "0.656575 (37.6189 deg)", "-pi/2 .. pi/2", "geodetic latitude of G's origin"},
-                  {"origin_longitude", "rad", "-2.13584 (-122.375 deg)", "-pi .. pi", "longitude of G's origin"},
+                  {"origin_latitude", "rad", "0.656574 (37.6189 deg)", "-pi/2 .. pi/2", "geodetic latitude of G's origin"},
+                  {"origin_longitude", "rad", "-2.13585 (-122.375 deg)", "-pi .. pi", "longitude of G's origin"},
                   {"origin_height", "m", "0", "", "height of G's origin above the WGS-84 ellipsoid"},
                   {"@rotor", "", "main", "a rotor", "whose speed is sent in rpm[0] (no rotor main: none sent)"}};
     k.read = readFlightGear;

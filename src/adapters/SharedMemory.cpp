@@ -31,8 +31,9 @@ uint64_t encode(ShmType t, double v) {
     uint64_t w = 0;
     if (t == ShmType::F64) {
         std::memcpy(&w, &v, 8);
-    } else if (t == ShmType::I32) {
-        const int32_t i = static_cast<int32_t>(std::lround(std::fmax(INT32_MIN, std::fmin(INT32_MAX, v))));
+    } else if (t == ShmType::I32) { // rounded, clamped to the int32 range; a non-finite value as 0
+        const double c = std::isfinite(v) ? std::fmax(INT32_MIN, std::fmin(INT32_MAX, v)) : 0.0;
+        const int32_t i = static_cast<int32_t>(std::lround(c));
         std::memcpy(&w, &i, 4);
     } else {
         const uint32_t b = v != 0 ? 1u : 0u;
