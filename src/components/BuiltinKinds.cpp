@@ -7,12 +7,12 @@
 
 #define ROTORSIM_KIND(fn)                                                                                    \
     do {                                                                                                     \
-        plugin::ComponentKind fn();                                                                          \
+        plugin::ComponentKind fn(void);                                                                          \
         r.add(fn());                                                                                         \
     } while (0)
 #define ROTORSIM_INFLOW(fn)                                                                                  \
     do {                                                                                                     \
-        plugin::InflowKind fn();                                                                             \
+        plugin::InflowKind fn(void);                                                                             \
         r.add(fn());                                                                                         \
     } while (0)
 
