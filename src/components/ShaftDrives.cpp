@@ -1,9 +1,11 @@
 // <drive mode="prescribed|torque|governor|free"> of a rotor: the simple shaft drives.
-//   prescribed  the hub turns at its rated speed exactly (a Simbody Motion: test stands, an ideal governor)
+//   prescribed  the hub turns at its rated speed exactly (a Simbody Motion: test stands, an ideal governor;
+//               at position level, psi = psi0 + Omega t, when the blade pitch is prescribed too)
 //   torque      a constant torque on the hub
 //   governor    torque = base + gain (speed_ref - speed), limited to [0, max_torque]: a proportional governor
 //   free        no torque: the rotor coasts (autorotation, run-down)
 // Every drive binds rotor/NAME/drive_torque_N_m, the torque it puts on the hub.
+#include "components/PrescribedRotor.h"
 #include "model/XmlElem.h"
 #include "rotorsim/Error.h"
 #include "rotorsim/plugin/Component.h"
@@ -26,7 +28,10 @@ public:
         const BuiltPart* hub = ctx.findPart(m_r.hubPart);
         if (hub->qIndex != 0 || !hub->ownsBody)
             throw ModelError(m_r.sourceFile, m_r.sourceLine, "rotor", "a prescribed-speed hub must be its own pin joint");
-        Motion::Steady(ctx.updMatter().updMobilizedBody(hub->mobod), m_r.speed * 1.0);
+        MobilizedBody& mb = ctx.updMatter().updMobilizedBody(hub->mobod);
+        // with prescribed pitch the blades need the azimuth as a function of time: position level
+        if (m_r.feathering == FeatheringMode::Prescribed) Motion::Custom(mb, new HubAngleMotion(calcHubAzimuth(ctx, m_r)));
+        else Motion::Steady(mb, m_r.speed * 1.0);
     }
     void bindProperties(plugin::PropertyBinder& b) override {
         // the torque the motion needs: Simbody's prescribed-motion force (acceleration stage)

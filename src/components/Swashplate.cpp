@@ -13,6 +13,10 @@
 //               blade torsion/control frequencies are 3-8/rev [Johnson, Helicopter Theory, 1980, 9.2]).
 //   constraint  the pitch is held on theta_c(psi) exactly: a holonomic constraint per blade
 //               (a Simbody Constraint::Custom reading the controls from the state; slower).
+//   prescribed  (the test stand, FeatheringMode::Prescribed) the hub at constant speed, so each
+//               blade's pitch theta_c(psi0 + Omega t) is a Simbody motion of time at position
+//               level: as exact as the constraint, with no pitch coordinates and no constraint solve.
+#include "components/PrescribedRotor.h"
 #include "rotorsim/Error.h"
 #include "rotorsim/Math.h"
 #include "rotorsim/plugin/Component.h"
@@ -85,6 +89,27 @@ private:
     ConstrainedMobilizerIndex m_hub, m_f;
 };
 
+/// theta_k(t) = theta_c(psi_hub(t) + azimuth offset) on a feathering pin of its own (one q, sign
+/// +1), with qdot = theta_c' Omega and qdotdot = theta_c'' Omega^2 (constant Omega). The controls
+/// are inputs (Stage::Instance), so they may be read at the Time stage.
+class PitchMotion : public Motion::Custom::Implementation {
+public:
+    PitchMotion(const HubAzimuth& hub, double az0, const Swashplate* sp) : m_hub(hub), m_az0(az0), m_sp(sp) {}
+    Implementation* clone() const override { return new PitchMotion(*this); }
+    Motion::Level getLevel(const State&) const override { return Motion::Position; }
+    void calcPrescribedPosition(const State& s, int, Real* q) const override { q[0] = pitch(s).theta; }
+    void calcPrescribedPositionDot(const State& s, int, Real* qd) const override { qd[0] = pitch(s).d1 * m_hub.omega; }
+    void calcPrescribedPositionDotDot(const State& s, int, Real* qdd) const override {
+        qdd[0] = pitch(s).d2 * m_hub.omega * m_hub.omega;
+    }
+
+private:
+    Pitch pitch(const State& s) const;
+    HubAzimuth m_hub;
+    double m_az0;
+    const Swashplate* m_sp;
+};
+
 class Swashplate : public plugin::ForceComponent, public plugin::PitchControlled {
 public:
     explicit Swashplate(const RotorDesc& r) : ForceComponent("rotor/" + r.name), m_r(r) {}
@@ -101,6 +126,10 @@ public:
             if (!f.mobod.isValid()) continue;
             if (m_r.feathering == FeatheringMode::Constraint) {
                 Constraint::Custom(new PitchConstraint(ctx.updMatter(), m_rotor->hub, f, m_rotor->azimuthOffset[k], this));
+                continue;
+            }
+            if (m_r.feathering == FeatheringMode::Prescribed) {
+                addPitchMotion(ctx, f, m_rotor->azimuthOffset[k]);
                 continue;
             }
             const double I = ctx.calcInertiaOutboard(m_r.featheringParts[k]);
@@ -135,6 +164,8 @@ public:
         return {m_ctl[0].in(P), m_ctl[1].in(P), m_ctl[2].in(P)};
     }
     void takeControls(const std::string& owner, std::function<SwashplateControls(const State&)> source) override {
+        if (m_r.feathering == FeatheringMode::Prescribed)
+            throw ModelError(m_r.sourceFile, m_r.sourceLine, "rotor", "prescribed blade pitch reads the rotor's own controls: " + owner + " cannot take them");
         m_owner = owner;
         m_source = std::move(source);
     }
@@ -184,6 +215,13 @@ public:
     }
 
 private:
+    void addPitchMotion(plugin::BuildContext& ctx, const BuiltPart& f, double az0) {
+        if (m_r.drive.mode != DriveMode::PrescribedSpeed)
+            throw ModelError(m_r.sourceFile, m_r.sourceLine, "rotor", "prescribed blade pitch needs a prescribed-speed hub (<drive mode=\"prescribed\">)");
+        if (f.qIndex != 0 || f.qSign != 1 || !f.ownsBody || m_rotor->hub.qIndex != 0 || !m_rotor->hub.ownsBody)
+            throw ModelError(m_r.sourceFile, m_r.sourceLine, "rotor", "prescribed blade pitch needs the hub and each feathering hinge on a pin of its own");
+        Motion::Custom(ctx.updMatter().updMobilizedBody(f.mobod), new PitchMotion(calcHubAzimuth(ctx, m_r), az0, this));
+    }
     static double get(const SwashplateControls& c, int i) { return i == 0 ? c.theta0 : i == 1 ? c.theta1s : c.theta1c; }
     RotorDesc m_r;
     const SimbodyMatterSubsystem* m_matter = nullptr;
@@ -195,6 +233,7 @@ private:
 };
 
 SwashplateControls PitchConstraint::controls(const State& s) const { return m_sp->calcControls(s); }
+Pitch PitchMotion::pitch(const State& s) const { return calcPitch(m_sp->calcControls(s), m_hub.at(s.getTime()) + m_az0); }
 
 void instantiate(const ModelDesc& m, plugin::ComponentList& out) {
     for (const auto& r : m.rotors) out.push_back(std::make_unique<Swashplate>(r));

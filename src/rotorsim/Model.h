@@ -309,7 +309,11 @@ struct AtmosphereDesc {
 /// How the blade pitch follows the swashplate.
 enum class FeatheringMode {
     PitchLink,  ///< stiff spring-damper pitch link; reaction on the hub azimuth (default, fast)
-    Constraint  ///< exact holonomic coupling of pitch to hub azimuth (slower: constraint solve)
+    Constraint, ///< exact holonomic coupling of pitch to hub azimuth (slower: constraint solve)
+    /// The pitch a prescribed motion of time, theta_k(t) on psi_k = psi0 + Omega t: exact like the
+    /// constraint without its solve. Needs a prescribed-speed hub (<drive mode="prescribed">) and
+    /// the rotor's own controls; the rotor test stand uses it (not a model-file setting).
+    Prescribed
 };
 
 struct RotorDesc {

@@ -24,6 +24,10 @@ struct RotorTestOptions {
     bool gravity = false;         ///< apply the model's gravity to the blades
     double height = -1;           ///< hub height above the ground [m]; < 0: far from any ground
     double dt = 0;                ///< 0: the model's step, at most 2 deg of azimuth
+    /// How the blades follow the swashplate on the stand: Prescribed (default) makes the hub
+    /// azimuth and each blade's pitch motions of time; Constraint holds the pitch by a constraint
+    /// (the same pitch, slower: a constraint solve per evaluation); PitchLink a stiff spring (lags).
+    FeatheringMode feathering = FeatheringMode::Prescribed;
     int maxRevolutions = 120;
     double tolerance = 1e-4;      ///< relative change of CT, and [rad] change of flapping, between revolutions
 };

@@ -68,7 +68,7 @@ MobilizedBodyIndex addSlider(MobilizedBody& parent, const Transform& X_PJ, const
 // The part tree: a Free root (or a Weld to ground), Welds for rigid parts, a Slider per slider
 // joint, a Pin per hinge; a chain of up to three coincident, mutually perpendicular pins whose
 // inner parts are massless with one child becomes one Universal or Gimbal mobilizer (same
-// dynamics, fewer bodies).
+// dynamics, fewer bodies); a feathering pin with a prescribed pitch stays a Pin of its own.
 void Assembly::buildTree(bool merge) {
     const auto& ps = m_model.parts;
     parts.resize(ps.size());
@@ -78,6 +78,13 @@ void Assembly::buildTree(bool merge) {
     auto isActivePin = [&](int i) {
         const auto& p = ps[i];
         return p.joint.type == JointType::Pin && !(p.kind == PartKind::Feathering && !p.featheringActive);
+    };
+    // a prescribed pitch is a motion of the feathering pin alone: never merged with other hinges
+    auto isPrescribedPitch = [&](int i) {
+        if (ps[i].kind != PartKind::Feathering) return false;
+        for (const auto& r : m_model.rotors)
+            if (r.name == ps[i].rotor) return r.feathering == FeatheringMode::Prescribed;
+        return false;
     };
     std::vector<bool> done(ps.size(), false);
     for (size_t i = 0; i < ps.size(); ++i) {
@@ -110,11 +117,11 @@ void Assembly::buildTree(bool merge) {
             continue;
         }
         std::vector<int> chain{static_cast<int>(i)};
-        while (merge && chain.size() < 3) {
+        while (merge && chain.size() < 3 && !isPrescribedPitch(chain.front())) {
             const int last = chain.back();
             if (ps[last].mass.mass > 0 || children[last].size() != 1) break;
             const int c = children[last].front();
-            if (!isActivePin(c) || !isZero(ps[c].joint.location) || !isZero(ps[c].joint.orientation)) break;
+            if (!isActivePin(c) || isPrescribedPitch(c) || !isZero(ps[c].joint.location) || !isZero(ps[c].joint.orientation)) break;
             const SimTK::Vec3 ac = toSimTK(ps[c].joint.axis);
             bool perpendicular = true;
             for (int k : chain) perpendicular = perpendicular && std::fabs(dot(toSimTK(ps[k].joint.axis), ac)) < 1e-12;

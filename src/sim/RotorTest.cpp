@@ -125,7 +125,7 @@ RotorTestResult runRotorTest(const ModelDesc& model, const RotorTestOptions& o) 
                          " has no rated speed (" + std::to_string(rotor->speed) +
                          " rad/s); the stand needs a positive speed (--rpm)");
     r.controls = {o.collective, o.cyclicSine, o.cyclicCosine};
-    r.feathering = FeatheringMode::Constraint; // pitch exactly as commanded
+    r.feathering = o.feathering; // Prescribed, Constraint: the pitch exactly as commanded
     if (!o.inflow.empty()) {
         if (!plugin::Registry::global().findInflow(o.inflow)) {
             std::string known;
