@@ -4,6 +4,7 @@
 #include "TestUtil.h"
 #include "rotorsim/Error.h"
 #include "rotorsim/Model.h"
+#include "rotorsim/RotorTest.h"
 #include "rotorsim/Simulation.h"
 
 #include <gtest/gtest.h>
@@ -163,6 +164,86 @@ TEST(PitchLink, StaticDeflectionMatchesPropellerMoment) {
         EXPECT_NEAR(got, th, 1e-5);
         EXPECT_GT(std::fabs(got - 0.2), 1e-4); // the link does deflect
     }
+}
+
+// Prescribed pitch (the test stand's mode): the hub azimuth and every blade's pitch are motions of
+// time, so the pitch is the command to round-off (kPrescribedTolDeg: a few ulps of angles ~1 rad).
+constexpr double kPrescribedTolDeg = 1e-9;
+
+TEST(SwashplatePrescribed, PitchIsTheCommandOfTheTimeAzimuth) {
+    auto model = rotorsim::loadModel(rt::sourcePath("models/uh60a_articulated.xml"));
+    auto& r = model.rotors[0];
+    r.drive.mode = rotorsim::DriveMode::PrescribedSpeed;
+    r.feathering = rotorsim::FeatheringMode::Prescribed;
+    rotorsim::Simulation sim(model);
+    auto c = r.controls;
+    for (int i = 0; i < 5; ++i) {
+        sim.advanceTo(0.037 * (i + 1));
+        checkPitch(sim, c, r.bladeCount, r.direction, kPrescribedTolDeg);
+        // the hub turns at the rated speed exactly: psi = Omega t (initial angle 0)
+        EXPECT_NEAR(std::remainder(sim.getChannel("main_azimuth_deg") * rt::kPi / 180 - r.speed * sim.getTime(), 2 * rt::kPi), 0, 1e-12);
+    }
+    c = {0.2, -0.05, 0.03};
+    sim.setControl("main.theta0", c.theta0);
+    sim.setControl("main.theta1s", c.theta1s);
+    sim.setControl("main.theta1c", c.theta1c);
+    for (int i = 0; i < 3; ++i) {
+        sim.advanceTo(sim.getTime() + 0.041);
+        checkPitch(sim, c, r.bladeCount, r.direction, kPrescribedTolDeg);
+    }
+}
+
+TEST(SwashplatePrescribed, NeedsAPrescribedSpeedHub) {
+    auto model = rotorsim::loadModel(rt::sourcePath("models/uh60a_articulated.xml"));
+    model.rotors[0].feathering = rotorsim::FeatheringMode::Prescribed; // its drive is a governor
+    EXPECT_THROW(rotorsim::Simulation sim(model), rotorsim::ModelError);
+}
+
+// The rotor stand built two ways: pitch prescribed as motions of time (the default) and held by
+// the constraint. The same rotor, the same pitch: the revolution-averaged results agree to the
+// constraint's projection tolerance (1e-10 rad, src/sim/Integrators.cpp) carried through the
+// run: kStandRelTol relative on loads, kStandFlapTol on flapping. Measured: 2e-8 relative.
+constexpr double kStandRelTol = 1e-6;
+constexpr double kStandFlapTol = 1e-8; // [rad]
+
+void expectSameStand(const rotorsim::RotorTestOptions& base) {
+    const auto model = rotorsim::loadModel(rt::sourcePath("models/uh60a_articulated.xml"));
+    rotorsim::RotorTestOptions o = base;
+    o.feathering = rotorsim::FeatheringMode::Constraint;
+    const auto c = rotorsim::runRotorTest(model, o);
+    o.feathering = rotorsim::FeatheringMode::Prescribed;
+    const auto p = rotorsim::runRotorTest(model, o);
+    std::printf("[ measured ] stand mu %.3f: CT %.12g / %.12g, CQ %.12g / %.12g, hub pitch %.9g / %.9g N m, %d / %d rev\n",
+                p.mu, c.CT, p.CT, c.CQ, p.CQ, c.hubPitch, p.hubPitch, c.revolutions, p.revolutions);
+    ASSERT_TRUE(c.converged && p.converged);
+    EXPECT_EQ(c.revolutions, p.revolutions);
+    EXPECT_NEAR(p.CT, c.CT, kStandRelTol * std::fabs(c.CT));
+    EXPECT_NEAR(p.CQ, c.CQ, kStandRelTol * std::fabs(c.CQ));
+    EXPECT_NEAR(p.CH, c.CH, kStandRelTol * std::fabs(c.CT));
+    EXPECT_NEAR(p.CY, c.CY, kStandRelTol * std::fabs(c.CT));
+    EXPECT_NEAR(p.beta0, c.beta0, kStandFlapTol);
+    EXPECT_NEAR(p.beta1c, c.beta1c, kStandFlapTol);
+    EXPECT_NEAR(p.beta1s, c.beta1s, kStandFlapTol);
+    // hub moments: relative to the thrust's moment arm at the radius (hover moments are ~1e-13 N m)
+    const double Mref = kStandRelTol * std::fabs(c.thrust) * 8.18;
+    EXPECT_NEAR(p.hubRoll, c.hubRoll, Mref);
+    EXPECT_NEAR(p.hubPitch, c.hubPitch, Mref);
+    EXPECT_NEAR(p.lambdaInduced, c.lambdaInduced, kStandRelTol * std::fabs(c.lambdaInduced));
+}
+
+TEST(StandPrescribedPitch, SameAsConstraintInHover) {
+    rotorsim::RotorTestOptions o;
+    o.collective = 16 * rt::kPi / 180;
+    expectSameStand(o);
+}
+
+TEST(StandPrescribedPitch, SameAsConstraintInForwardFlightWithCyclic) {
+    rotorsim::RotorTestOptions o;
+    o.collective = 12 * rt::kPi / 180;
+    o.windSpeed = 40;
+    o.shaftAngle = -4 * rt::kPi / 180;
+    o.cyclicSine = -3 * rt::kPi / 180;
+    expectSameStand(o);
 }
 
 } // namespace

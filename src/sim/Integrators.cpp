@@ -23,7 +23,10 @@ public:
     void step(double h) override {
         const double t0 = m_state.getTime();
         m_y0 = m_state.getY();
-        eval(t0, m_y0, m_k1);
+        // an output read since the last step (the stand's loads, an acceleration channel) has
+        // already evaluated the start state: its derivatives are k1, bit for bit
+        if (m_state.getSystemStage() >= Stage::Acceleration) m_k1 = m_state.getYDot();
+        else eval(t0, m_y0, m_k1);
         m_tmp = m_y0 + (0.5 * h) * m_k1;
         eval(t0 + 0.5 * h, m_tmp, m_k2);
         m_tmp = m_y0 + (0.5 * h) * m_k2;
