@@ -1,5 +1,7 @@
 #include "sim/Integrators.h"
 
+#include <vector>
+
 namespace rotorsim {
 
 using namespace SimTK;
@@ -14,6 +16,7 @@ public:
     void initialize(const State& s) override {
         m_state = s;
         m_sys.realize(m_state, Stage::Velocity);
+        findQuaternions();
     }
     const State& getState() const override { return m_state; }
     State& updState() override { return m_state; }
@@ -38,10 +41,7 @@ public:
         m_state.updY() = m_tmp;
         if (m_needs.motions || m_prescribe) m_sys.prescribe(m_state);
         if (m_needs.constraints) m_sys.project(m_state, kProjectionTolerance);
-        else if (m_needs.quaternions) {
-            m_sys.realize(m_state, Stage::Time);
-            m_sys.getMatterSubsystem().normalizeQuaternions(m_state);
-        }
+        else if (m_needs.quaternions) normalizeQuaternions();
         // realized to Velocity lazily, when a channel is read
     }
 
@@ -54,8 +54,37 @@ private:
         ydot = m_state.getYDot();
     }
 
+    /// The q index of each Free or Ball mobilizer's quaternion (its first four q in Simbody's
+    /// layout); m_ownQuaternions false when another mobilizer also has one (Simbody's routine then).
+    void findQuaternions() {
+        const SimbodyMatterSubsystem& matter = m_sys.getMatterSubsystem();
+        m_quatQ.clear();
+        for (MobilizedBodyIndex i(1); i < matter.getNumBodies(); ++i) {
+            const MobilizedBody& mb = matter.getMobilizedBody(i);
+            if (MobilizedBody::Free::isInstanceOf(mb) || MobilizedBody::Ball::isInstanceOf(mb)) m_quatQ.push_back(mb.getFirstQIndex(m_state));
+        }
+        m_ownQuaternions = !matter.getUseEulerAngles(m_state) && int(m_quatQ.size()) == matter.getNumQuaternionsInUse(m_state);
+    }
+    /// q <- q / |q| for each quaternion, Simbody's own formula, without the Position-stage
+    /// realization its normalizeQuaternions does first (98 % of that call's cost on 42 bodies).
+    void normalizeQuaternions() {
+        if (!m_ownQuaternions) {
+            m_sys.realize(m_state, Stage::Time);
+            m_sys.getMatterSubsystem().normalizeQuaternions(m_state);
+            return;
+        }
+        Vector& q = m_state.updQ();
+        for (int i : m_quatQ) {
+            Vec4 quat(q[i], q[i + 1], q[i + 2], q[i + 3]);
+            quat = quat / quat.norm();
+            for (int k = 0; k < 4; ++k) q[i + k] = quat[k];
+        }
+    }
+
     const MultibodySystem& m_sys;
     StepperNeeds m_needs;
+    std::vector<int> m_quatQ;
+    bool m_ownQuaternions = false;
     bool m_prescribe = false;
     State m_state;
     Vector m_y0, m_k1, m_k2, m_k3, m_k4, m_tmp;
