@@ -154,9 +154,25 @@ set_target_properties(rotorsim PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0
 add_library(rotorsim::rotorsim ALIAS rotorsim)
 
 # --- CLI: uses only the public API -----------------------------------------
-add_executable(rotorsim_cli src/cli/main.cpp src/cli/FlightTestCommands.cpp src/cli/FreqrespCommand.cpp src/cli/TrimCommands.cpp)
+# batch studies (src/batch/, docs/batch.md): the case tables and the generator are plain C++ (the tests
+# link them too); the batch is spread over MPI ranks when MPI is found, else it runs serially
+add_library(rotorsim_batch STATIC src/batch/Csv.cpp src/batch/BatchGen.cpp)
+target_include_directories(rotorsim_batch PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(rotorsim_batch PRIVATE rotorsim nlohmann_json::nlohmann_json)
+enable_language(C) # FindMPI looks for the C bindings with the C compiler
+find_package(MPI COMPONENTS C)
+add_executable(rotorsim_cli src/cli/main.cpp src/cli/FlightTestCommands.cpp src/cli/FreqrespCommand.cpp src/cli/TrimCommands.cpp
+  src/cli/BatchCommands.cpp src/batch/CaseTable.cpp src/batch/CaseRun.cpp src/batch/Journal.cpp src/batch/Parallel.cpp)
 set_target_properties(rotorsim_cli PROPERTIES OUTPUT_NAME rotorsim)
-target_link_libraries(rotorsim_cli PRIVATE rotorsim CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(rotorsim_cli PRIVATE rotorsim rotorsim_batch CLI11::CLI11 nlohmann_json::nlohmann_json)
+if(MPI_C_FOUND)
+  target_link_libraries(rotorsim_cli PRIVATE MPI::MPI_C)
+  # the C API only: mpi.h would pull in the deprecated C++ bindings otherwise
+  set_source_files_properties(src/batch/Parallel.cpp PROPERTIES COMPILE_DEFINITIONS "ROTORSIM_HAVE_MPI;OMPI_SKIP_MPICXX;MPICH_SKIP_MPICXX")
+  message(STATUS "rotorsim batch: MPI ${MPI_C_VERSION} (mpirun -np N rotorsim batch ...)")
+else()
+  message(STATUS "rotorsim batch: no MPI found, batches run serially")
+endif()
 # the trim sweep's plot script (an installed rotorsim finds it in share/rotorsim/scripts; ROTORSIM_SCRIPTS overrides)
 target_compile_definitions(rotorsim_cli PRIVATE ROTORSIM_SCRIPTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scripts")
 

@@ -111,41 +111,53 @@ CLI::App* addFlyCommand(CLI::App& app, FlyArgs& a) {
     return c;
 }
 
-int cmdFly(const FlyArgs& a) {
-    for (const auto& p : a.plugins) rotorsim::plugin::loadPlugin(p);
-    const rotorsim::ScriptDesc script = rotorsim::loadScript(a.script);
+FlyOutcome flyScript(const rotorsim::ModelDesc& fileModel, const rotorsim::ScriptDesc& script, const std::string& dir,
+                     const std::function<void(rotorsim::Simulation&)>& setup, std::function<void(double, double)> progress) {
     // a script that starts from a trim flies the model airborne (rotorsim/Trim.h makeAirborne)
-    const rotorsim::ModelDesc model = script.trim ? rotorsim::makeAirborne(rotorsim::loadModel(a.model)) : rotorsim::loadModel(a.model);
-    const std::string dir = prepareDir(a.out);
+    const rotorsim::ModelDesc model = script.trim ? rotorsim::makeAirborne(fileModel) : fileModel;
+    prepareDir(dir);
     rotorsim::Simulation sim(model, rotorsim::scriptSimulationOptions(script));
     for (const auto& w : sim.getWarnings()) std::cerr << "rotorsim: warning: " << w << "\n";
+    if (setup) setup(sim);
     rotorsim::ScriptOptions opts;
     opts.csvPath = (fs::path(dir) / "run.csv").string();
     opts.trim = rotorsim::scriptTrimFunction();
+    opts.progress = std::move(progress);
+    FlyOutcome o;
+    o.result = rotorsim::runScript(sim, script, opts);
+    o.report = resultJson(script, model.name, o.result, opts.csvPath);
+    writeFile(fs::path(dir) / "criteria.json", o.report.dump(1) + "\n");
+    return o;
+}
+
+int cmdFly(const FlyArgs& a) {
+    for (const auto& p : a.plugins) rotorsim::plugin::loadPlugin(p);
+    const rotorsim::ScriptDesc script = rotorsim::loadScript(a.script);
+    const rotorsim::ModelDesc model = rotorsim::loadModel(a.model);
+    const std::string dir = a.out;
+    std::function<void(double, double)> progress;
     if (!a.json && isatty(2)) // a terminal: how far, and the time left at the rate so far
-        opts.progress = [w0 = std::chrono::steady_clock::now()](double t, double duration) mutable {
+        progress = [w0 = std::chrono::steady_clock::now()](double t, double duration) mutable {
             if (t == 0) w0 = std::chrono::steady_clock::now(); // the run starts after the trim
             const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
             std::fprintf(stderr, "\rfly: %6.1f of %g s, about %.0f s left   ", t, duration, t > 0 ? (duration - t) * wall / t : 0.0);
             if (t + 1.0 > duration) std::fprintf(stderr, "\n");
         };
-    rotorsim::ScriptResult r;
+    FlyOutcome o;
     try {
-        r = rotorsim::runScript(sim, script, opts);
+        o = flyScript(model, script, dir, {}, progress);
     } catch (const rotorsim::NoTrimError& e) {
         std::cerr << "rotorsim: " << a.script << ": " << e.what() << "\n";
         return 4;
     } catch (const rotorsim::DivergenceError& e) {
-        std::cerr << "rotorsim: " << e.what() << "; output so far kept in " << opts.csvPath << "\n";
+        std::cerr << "rotorsim: " << e.what() << "; output so far kept in " << (fs::path(dir) / "run.csv").string() << "\n";
         return 3;
     }
-    const json j = resultJson(script, model.name, r, opts.csvPath);
-    writeFile(fs::path(dir) / "criteria.json", j.dump(1) + "\n");
     if (!runPlot("plot_run.py", {dir})) // DIR/run.png: the recorded properties and the criteria's bounds
         std::cerr << "rotorsim: warning: " << dir << "/run.png not written (plot_run.py failed: needs /usr/bin/python3 with matplotlib)\n";
-    if (a.json) std::cout << j.dump() << "\n";
-    else printReport(script, model.name, r, dir);
-    return r.passed ? 0 : 7;
+    if (a.json) std::cout << o.report.dump() << "\n";
+    else printReport(script, o.report["model"].get<std::string>(), o.result, dir);
+    return o.result.passed ? 0 : 7;
 }
 
 } // namespace cli

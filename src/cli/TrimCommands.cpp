@@ -50,18 +50,7 @@ bool given(const CLI::App& sc, const char* opt) {
     return o && o->count() > 0;
 }
 
-void check(const CLI::App& sc, const char* opt, double v, bool ok, const char* what) {
-    if (given(sc, opt) && !(std::isfinite(v) && ok)) throw UsageError(std::string(opt) + " must be " + what + ", got " + std::to_string(v));
-}
-
 rotorsim::TrimCondition condition(const CLI::App& sc, const TrimArgs& a, double speedKt) {
-    check(sc, "--speed-kt", a.speedKt, a.speedKt >= 0 && a.speedKt < 400, "an airspeed in knots in [0, 400)");
-    check(sc, "--gamma-deg", a.gammaDeg, std::fabs(a.gammaDeg) < 60, "a flight-path angle within +-60 deg");
-    check(sc, "--turn-rate-dps", a.turnRateDps, std::fabs(a.turnRateDps) <= 30, "a turn rate within +-30 deg/s");
-    check(sc, "--sideslip-deg", a.sideslipDeg, std::fabs(a.sideslipDeg) < 60, "a sideslip within +-60 deg");
-    check(sc, "--altitude-m", a.altitudeM, a.altitudeM >= -1000 && a.altitudeM <= 20000, "an altitude in [-1000, 20000] m");
-    check(sc, "--isa-dev-c", a.isaDevC, std::fabs(a.isaDevC) <= 100, "a temperature offset within +-100 deg C");
-    check(sc, "--climb-fpm", a.climbFpm, true, "finite");
     rotorsim::TrimRequest q;
     q.speedKt = speedKt;
     q.climbFpm = a.climbFpm;
@@ -70,23 +59,13 @@ rotorsim::TrimCondition condition(const CLI::App& sc, const TrimArgs& a, double 
     q.sideslipDeg = a.sideslipDeg;
     q.altitudeM = a.altitudeM;
     q.isaDevC = a.isaDevC;
+    checkTrimRequest(q, [](const char* name) { return "--" + std::string(name); });
     return rotorsim::trimCondition(q);
 }
 
 rotorsim::ModelDesc airborneModel(const TrimArgs& a) {
     for (const auto& p : a.plugins) rotorsim::plugin::loadPlugin(p);
     return rotorsim::makeAirborne(rotorsim::loadModel(a.model));
-}
-
-nlohmann::ordered_json trimJson(const rotorsim::TrimResult& r) {
-    nlohmann::ordered_json j;
-    j["converged"] = r.converged;
-    j["iterations"] = r.iterations;
-    j["residual"] = std::max(r.residualAccel / rotorsim::kStandardGravity, r.residualAngular);
-    for (const auto& kv : r.values) j[kv.first] = kv.second;
-    j["evaluations"] = r.evaluations;
-    if (!r.converged) j["limit"] = r.limit;
-    return j;
 }
 
 void printTrim(const rotorsim::TrimResult& r, bool json) {
@@ -116,6 +95,55 @@ std::vector<double> parseSpeeds(const std::string& s) {
 
 
 } // namespace
+
+void checkTrimRequest(const rotorsim::TrimRequest& q, const std::function<std::string(const char*)>& name) {
+    auto check = [&](const char* opt, double v, bool ok, const char* what) {
+        if (!ok) throw UsageError(name(opt) + " must be " + what + ", got " + std::to_string(v));
+    };
+    check("speed-kt", q.speedKt, std::isfinite(q.speedKt) && q.speedKt >= 0 && q.speedKt < 400, "an airspeed in knots in [0, 400)");
+    check("gamma-deg", q.gammaDeg, std::isnan(q.gammaDeg) || std::fabs(q.gammaDeg) < 60, "a flight-path angle within +-60 deg");
+    check("turn-rate-dps", q.turnRateDps, std::fabs(q.turnRateDps) <= 30, "a turn rate within +-30 deg/s");
+    check("sideslip-deg", q.sideslipDeg, std::fabs(q.sideslipDeg) < 60, "a sideslip within +-60 deg");
+    check("altitude-m", q.altitudeM, std::isnan(q.altitudeM) || (q.altitudeM >= -1000 && q.altitudeM <= 20000), "an altitude in [-1000, 20000] m");
+    check("isa-dev-c", q.isaDevC, std::fabs(q.isaDevC) <= 100, "a temperature offset within +-100 deg C");
+    check("climb-fpm", q.climbFpm, std::isnan(q.climbFpm) || std::isfinite(q.climbFpm), "finite");
+}
+
+nlohmann::ordered_json trimJson(const rotorsim::TrimResult& r) {
+    nlohmann::ordered_json j;
+    j["converged"] = r.converged;
+    j["iterations"] = r.iterations;
+    j["residual"] = std::max(r.residualAccel / rotorsim::kStandardGravity, r.residualAngular);
+    for (const auto& kv : r.values) j[kv.first] = kv.second;
+    j["evaluations"] = r.evaluations;
+    if (!r.converged) j["limit"] = r.limit;
+    return j;
+}
+
+nlohmann::ordered_json linearizeJson(double speedKt, const rotorsim::Linearization& lin, const rotorsim::LinearizeOptions& lo,
+                                     const rotorsim::TrimResult& r) {
+    nlohmann::ordered_json j;
+    j["speed_kt"] = speedKt;
+    j["states"] = lin.states;
+    j["controls"] = lin.controls;
+    j["A"] = lin.A;
+    j["B"] = lin.B;
+    j["eigenvalues"] = nlohmann::json::array();
+    for (const auto& e : lin.eigenvalues) j["eigenvalues"].push_back({e[0], e[1]});
+    j["modes"] = nlohmann::json::array();
+    for (const auto& m : lin.modes)
+        j["modes"].push_back({{"name", m.name}, {"eigenvalue", {m.re, m.im}}, {"frequency_rad_s", m.frequency}, {"damping", m.damping}, {"shape", m.shape}});
+    j["state_steps"] = lin.stateSteps;
+    j["control_steps"] = lin.controlSteps;
+    if (lo.checkSteps) j["step_check"] = lin.stepCheck;
+    j["control_properties"] = lin.controlProperties;
+    if (!lin.gearing.empty()) j["gearing"] = lin.gearing;
+    if (lo.fullOrder)
+        j["full_order"] = {{"period_s", lin.full.period}, {"steps", lin.full.steps}, {"Phi", lin.full.Phi}, {"Gamma", lin.full.Gamma}, {"C", lin.full.C}};
+    j["trim"] = trimJson(r);
+    j["wall_s"] = lin.wallSeconds;
+    return j;
+}
 
 CLI::App* addTrimCommand(CLI::App& app, TrimArgs& a) {
     auto* c = app.add_subcommand("trim", "trim the free aircraft: controls, attitude, power and flapping (exit 4: no trim)");
@@ -207,26 +235,7 @@ int cmdLinearize(const CLI::App& sc, const TrimArgs& a) {
     if (showProgress(a)) lo.progress = [](int d, int n) { std::fprintf(stderr, "\rlinearize: %d of %d evaluations   ", d, n); };
     const rotorsim::Linearization lin = rotorsim::linearize(t, lo);
     if (showProgress(a)) std::fprintf(stderr, "\n");
-    nlohmann::ordered_json j;
-    j["speed_kt"] = a.speedKt;
-    j["states"] = lin.states;
-    j["controls"] = lin.controls;
-    j["A"] = lin.A;
-    j["B"] = lin.B;
-    j["eigenvalues"] = nlohmann::json::array();
-    for (const auto& e : lin.eigenvalues) j["eigenvalues"].push_back({e[0], e[1]});
-    j["modes"] = nlohmann::json::array();
-    for (const auto& m : lin.modes)
-        j["modes"].push_back({{"name", m.name}, {"eigenvalue", {m.re, m.im}}, {"frequency_rad_s", m.frequency}, {"damping", m.damping}, {"shape", m.shape}});
-    j["state_steps"] = lin.stateSteps;
-    j["control_steps"] = lin.controlSteps;
-    if (lo.checkSteps) j["step_check"] = lin.stepCheck;
-    j["control_properties"] = lin.controlProperties;
-    if (!lin.gearing.empty()) j["gearing"] = lin.gearing;
-    if (lo.fullOrder)
-        j["full_order"] = {{"period_s", lin.full.period}, {"steps", lin.full.steps}, {"Phi", lin.full.Phi}, {"Gamma", lin.full.Gamma}, {"C", lin.full.C}};
-    j["trim"] = trimJson(r);
-    j["wall_s"] = lin.wallSeconds;
+    const nlohmann::ordered_json j = linearizeJson(a.speedKt, lin, lo, r);
     if (a.json) {
         std::cout << j.dump(2) << "\n";
         return 0;

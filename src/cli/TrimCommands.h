@@ -1,6 +1,11 @@
 // rotorsim trim, trim-sweep and linearize (docs/trim.md). Public API only.
 #pragma once
+#include "rotorsim/Trim.h"
+
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <functional>
 
 #include <string>
 #include <vector>
@@ -22,5 +27,15 @@ CLI::App* addLinearizeCommand(CLI::App& app, TrimArgs& a);
 int cmdTrim(const CLI::App& sc, const TrimArgs& a);
 int cmdTrimSweep(const CLI::App& sc, const TrimArgs& a);
 int cmdLinearize(const CLI::App& sc, const TrimArgs& a);
+
+/// The range checks of a trim condition (the trim commands' and the batch's): UsageError "NAME must
+/// be ..., got V", NAME = \p name of the option's base name ("speed-kt", "climb-fpm", ...).
+/// A NaN gamma, climb or altitude is "not given" and passes.
+void checkTrimRequest(const rotorsim::TrimRequest& q, const std::function<std::string(const char*)>& name);
+/// What `rotorsim trim --json` prints for \p r (wall_s included).
+nlohmann::ordered_json trimJson(const rotorsim::TrimResult& r);
+/// What `rotorsim linearize --json` prints.
+nlohmann::ordered_json linearizeJson(double speedKt, const rotorsim::Linearization& lin, const rotorsim::LinearizeOptions& lo,
+                                     const rotorsim::TrimResult& r);
 
 } // namespace cli

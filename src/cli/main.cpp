@@ -1,6 +1,7 @@
 // rotorsim command line. Uses only the public API (and the extension API's plugin loader).
 #include <chrono>
 #include <unistd.h>
+#include "cli/BatchCommands.h"
 #include "cli/FlightTestCommands.h"
 #include "cli/TrimCommands.h"
 #include "rotorsim/Error.h"
@@ -481,6 +482,10 @@ int main(int argc, char** argv) {
     auto* trim = cli::addTrimCommand(app, trimArgs);
     auto* trimSweep = cli::addTrimSweepCommand(app, trimArgs);
     auto* linearize = cli::addLinearizeCommand(app, trimArgs);
+    cli::BatchArgs batchArgs;
+    auto* batch = cli::addBatchCommand(app, batchArgs);
+    auto* batchGen = cli::addBatchGenCommand(app, batchArgs);
+    auto* batchPlot = cli::addBatchPlotCommand(app, batchArgs);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -500,6 +505,9 @@ int main(int argc, char** argv) {
         if (trim->parsed()) return cli::cmdTrim(*trim, trimArgs);
         if (trimSweep->parsed()) return cli::cmdTrimSweep(*trimSweep, trimArgs);
         if (linearize->parsed()) return cli::cmdLinearize(*linearize, trimArgs);
+        if (batch->parsed()) return cli::cmdBatch(batchArgs);
+        if (batchGen->parsed()) return cli::cmdBatchGen(batchArgs);
+        if (batchPlot->parsed()) return cli::cmdBatchPlot(batchArgs);
         checkStandNumbers(rotor, stand);
         return cmdRotor(o, stand);
     } catch (const rotorsim::ModelError& e) {
