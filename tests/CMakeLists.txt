@@ -39,6 +39,7 @@ set(ROTORSIM_TESTS
   test_heave
   test_trim
   test_sweep
+  test_batch
 )
 # tests that fly the 2-DOF example plugin's model: the plugin from the tree's plugin directory
 set(ROTORSIM_TEST_PLUGIN_DIR ${CMAKE_BINARY_DIR}/plugins)
@@ -99,3 +100,9 @@ target_compile_definitions(test_plugins PRIVATE ROTORSIM_TEST_PLUGIN_DIR="${ROTO
 add_dependencies(test_trim rotorsim_cli)
 add_dependencies(test_sweep rotorsim_cli)
 target_link_libraries(test_sweep PRIVATE nlohmann_json::nlohmann_json)
+# the batch tests: the generator's code (rotorsim_batch) and, when the build has MPI, mpirun
+add_dependencies(test_batch rotorsim_cli)
+target_link_libraries(test_batch PRIVATE rotorsim_batch)
+if(MPI_C_FOUND AND MPIEXEC_EXECUTABLE)
+  target_compile_definitions(test_batch PRIVATE ROTORSIM_TEST_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+endif()
