@@ -3,7 +3,8 @@
 # Safe to run again: installs only what is missing.
 set -euo pipefail
 pkgs=(cmake g++ make libsimbody-dev libeigen3-dev libtinyxml2-dev libcli11-dev nlohmann-json3-dev
-      libgtest-dev googletest libbenchmark-dev libfftw3-dev pkg-config python3-matplotlib)
+      libgtest-dev googletest libbenchmark-dev libfftw3-dev pkg-config python3-matplotlib
+      openmpi-bin libopenmpi-dev)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
