@@ -209,6 +209,28 @@ TEST(Batch, KilledWorkerRankThenResumeCompletesWithoutRedoingFinishedCases) {
     EXPECT_EQ(resumed, static_cast<int>(before));
 }
 
+// A journal whose writer died in the middle of a line (a crash of rank 0 or of the machine): --resume
+// ignores the cut line, runs that case again, and the journal's next record starts on a line of its own.
+TEST(Batch, ResumeAfterACutJournalLineRunsThatCaseAgain) {
+    const fs::path d = freshDir("cut");
+    const std::string model = rt::sourcePath("models/heave_rotor.xml"), fly = "fly " + rt::sourcePath("tests/batch/heave_doublet.xml");
+    std::ofstream(d / "cases.csv") << "case,model,work,rotor/main/theta0_rad\na," << model << "," << fly << ",0.24\nb," << model << "," << fly
+                                   << ",0.25\nc," << model << "," << fly << ",0.26\n";
+    const auto full = rt::runCommand(kCli + " batch " + (d / "cases.csv").string() + " --out " + (d / "full").string());
+    ASSERT_EQ(full.exitCode, 0) << full.out;
+    fs::create_directories(d / "cut");
+    const auto journal = lines(readAll(d / "full" / "journal"));
+    ASSERT_EQ(journal.size(), 3u);
+    std::ofstream(d / "cut" / "journal") << journal[0] << "\n" << journal[1] << "\n" << journal[2].substr(0, journal[2].size() / 2);
+    const auto r = rt::runCommand(kCli + " batch " + (d / "cases.csv").string() + " --out " + (d / "cut").string() + " --resume");
+    EXPECT_EQ(r.exitCode, 0) << r.out;
+    EXPECT_NE(r.out.find("3 cases (2 from the journal), 0 failed"), std::string::npos) << r.out;
+    EXPECT_EQ(readAll(d / "cut" / "results.csv"), readAll(d / "full" / "results.csv"));
+    const auto after = lines(readAll(d / "cut" / "journal"));
+    ASSERT_EQ(after.size(), 4u); // the two whole records, the cut one, the case run again
+    EXPECT_EQ(after[3].substr(0, 12), "{\"case\":\"c\"");
+}
+
 TEST(BatchGen, SameSeedSameTableAnotherSeedAnother) {
     const fs::path d = freshDir("gen");
     const std::string spec = rt::sourcePath("examples/batch/heave_turbulence.json");

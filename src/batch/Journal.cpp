@@ -48,8 +48,14 @@ std::map<std::string, Record> readJournal(const std::string& path) {
 }
 
 JournalWriter::JournalWriter(const std::string& path) : m_path(path) {
+    bool cut = false; // a last line cut short by a crash: the next record starts on a line of its own
+    if (std::FILE* r = std::fopen(path.c_str(), "rb")) {
+        cut = std::fseek(r, -1, SEEK_END) == 0 && std::fgetc(r) != '\n';
+        std::fclose(r);
+    }
     m_f = std::fopen(path.c_str(), "a");
     if (!m_f) throw UsageError(path + ": cannot open the journal for appending");
+    if (cut) std::fputc('\n', m_f);
 }
 
 JournalWriter::~JournalWriter() {

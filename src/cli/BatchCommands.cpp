@@ -48,7 +48,8 @@ std::vector<int> prepare(const BatchArgs& a, const batch::CaseTable& t, std::vec
         } else
             todo.push_back(c.index);
     }
-    fs::copy_file(t.path, fs::path(a.out) / "cases.csv", fs::copy_options::overwrite_existing, ec);
+    const fs::path copy = fs::path(a.out) / "cases.csv";
+    if (!(fs::exists(copy) && fs::equivalent(t.path, copy, ec))) fs::copy_file(t.path, copy, fs::copy_options::overwrite_existing, ec);
     if (ec) throw UsageError((fs::path(a.out) / "cases.csv").string() + ": cannot write: " + ec.message());
     return todo;
 }
