@@ -228,7 +228,7 @@ TEST(Batch, ResumeAfterACutJournalLineRunsThatCaseAgain) {
     EXPECT_EQ(readAll(d / "cut" / "results.csv"), readAll(d / "full" / "results.csv"));
     const auto after = lines(readAll(d / "cut" / "journal"));
     ASSERT_EQ(after.size(), 4u); // the two whole records, the cut one, the case run again
-    EXPECT_EQ(after[3].substr(0, 12), "{\"case\":\"c\"");
+    EXPECT_EQ(after[3].substr(0, 11), "{\"case\":\"c\"");
 }
 
 TEST(BatchGen, SameSeedSameTableAnotherSeedAnother) {
