@@ -146,6 +146,22 @@ TEST(Batch, MalformedTableNamesFileAndLineAndExitsOne) {
     EXPECT_NE(r.out.find("col.csv:1: column 'speed': not a known column"), std::string::npos) << r.out;
 }
 
+TEST(Batch, BadTrimConditionsFailTheirCaseNamingTheColumn) {
+    const fs::path d = freshDir("condition");
+    const std::string model = rt::sourcePath("models/bo105.xml");
+    std::ofstream(d / "cases.csv") << "case,model,work,speed_kt,climb_fpm,gamma_deg,altitude_m,mass_kg@rotor\nfast," << model
+                                   << ",trim,500,,,,\nboth," << model << ",trim,0,100,3,,\nword," << model << ",trim,0,,,high,\nnopart," << model
+                                   << ",trim,0,,,,10\n";
+    const auto r = rt::runCommand(kCli + " batch " + (d / "cases.csv").string() + " --out " + (d / "out").string());
+    EXPECT_EQ(r.exitCode, 5) << r.out;
+    auto rows = resultRows(d / "out" / "results.csv");
+    const std::string table = (d / "cases.csv").string();
+    EXPECT_EQ(rows["fast"][2], table + ":2: column 'speed_kt' must be an airspeed in knots in [0, 400), got 500.000000");
+    EXPECT_EQ(rows["both"][2], table + ":3: give climb_fpm or gamma_deg, not both");
+    EXPECT_EQ(rows["word"][2], table + ":4: column 'altitude_m': 'high' is not a finite number");
+    EXPECT_EQ(rows["nopart"][2], table + ":5: column 'mass_kg@rotor': the model " + model + " has no part 'rotor'");
+}
+
 TEST(Batch, MpiRunIsByteIdenticalToSerialAndUsesBothRanks) {
     if (!haveMpi()) GTEST_SKIP() << "built without MPI";
     const fs::path d = freshDir("mpi");

@@ -73,8 +73,9 @@ void applyProperties(const CaseTable& t, const Case& c, rotorsim::Simulation& si
     }
 }
 
-/// The trim-condition cells given, into \p q; whether any was given.
-bool trimRequest(const CaseTable& t, const Case& c, rotorsim::TrimRequest& q) {
+/// The trim-condition cells given, into \p q; whether any was given. \p modelAltitude: an altitude
+/// left NaN is the model's own (a script's trim).
+bool trimRequest(const CaseTable& t, const Case& c, rotorsim::TrimRequest& q, bool modelAltitude) {
     bool any = false, climb = false, gamma = false;
     for (size_t k = 0; k < t.columns.size(); ++k) {
         if (t.columns[k].kind != ColumnKind::Trim || c.cells[k].empty()) continue;
@@ -96,7 +97,7 @@ bool trimRequest(const CaseTable& t, const Case& c, rotorsim::TrimRequest& q) {
         std::string col = opt;
         for (char& ch : col) ch = ch == '-' ? '_' : ch;
         return t.path + ":" + std::to_string(c.line) + ": column '" + col + "'";
-    });
+    }, modelAltitude);
     return any;
 }
 
@@ -123,7 +124,7 @@ void writeJson(const fs::path& p, const nlohmann::ordered_json& j) {
 void runTrimCase(const CaseTable& t, const Case& c, const fs::path& dir, CaseResult& out) {
     rotorsim::TrimRequest q;
     q.altitudeM = 0; // as `rotorsim trim`: ISA sea level unless given
-    trimRequest(t, c, q);
+    trimRequest(t, c, q, false);
     rotorsim::Simulation sim(rotorsim::makeAirborne(caseModel(t, c)));
     applyProperties(t, c, sim);
     rotorsim::Trimmer trimmer(sim);
@@ -157,7 +158,7 @@ void runTrimCase(const CaseTable& t, const Case& c, const fs::path& dir, CaseRes
 void runFlyCase(const CaseTable& t, const Case& c, const fs::path& dir, CaseResult& out) {
     rotorsim::ScriptDesc script = rotorsim::loadScript(c.script);
     rotorsim::TrimRequest q = script.trimRequest;
-    if (trimRequest(t, c, q)) {
+    if (trimRequest(t, c, q, true)) {
         if (!script.trim) throw UsageError(t.path + ":" + std::to_string(c.line) + ": trim-condition columns given, but " + c.script + " has no <trim>");
         script.trimRequest = q;
     }

@@ -54,12 +54,15 @@ rotorsim::TrimCondition condition(const CLI::App& sc, const TrimArgs& a, double 
     rotorsim::TrimRequest q;
     q.speedKt = speedKt;
     q.climbFpm = a.climbFpm;
-    if (given(sc, "--gamma-deg")) q.gammaDeg = a.gammaDeg;
+    if (given(sc, "--gamma-deg")) {
+        q.gammaDeg = a.gammaDeg;
+        if (!std::isfinite(a.gammaDeg)) throw UsageError("--gamma-deg must be a flight-path angle within +-60 deg, got " + std::to_string(a.gammaDeg));
+    }
     q.turnRateDps = a.turnRateDps;
     q.sideslipDeg = a.sideslipDeg;
     q.altitudeM = a.altitudeM;
     q.isaDevC = a.isaDevC;
-    checkTrimRequest(q, [](const char* name) { return "--" + std::string(name); });
+    checkTrimRequest(q, [](const char* name) { return "--" + std::string(name); }, false);
     return rotorsim::trimCondition(q);
 }
 
@@ -96,17 +99,18 @@ std::vector<double> parseSpeeds(const std::string& s) {
 
 } // namespace
 
-void checkTrimRequest(const rotorsim::TrimRequest& q, const std::function<std::string(const char*)>& name) {
+void checkTrimRequest(const rotorsim::TrimRequest& q, const std::function<std::string(const char*)>& name, bool modelAltitude) {
     auto check = [&](const char* opt, double v, bool ok, const char* what) {
         if (!ok) throw UsageError(name(opt) + " must be " + what + ", got " + std::to_string(v));
     };
     check("speed-kt", q.speedKt, std::isfinite(q.speedKt) && q.speedKt >= 0 && q.speedKt < 400, "an airspeed in knots in [0, 400)");
-    check("gamma-deg", q.gammaDeg, std::isnan(q.gammaDeg) || std::fabs(q.gammaDeg) < 60, "a flight-path angle within +-60 deg");
+    check("gamma-deg", q.gammaDeg, std::isnan(q.gammaDeg) ? std::isfinite(q.climbFpm) : std::fabs(q.gammaDeg) < 60, "a flight-path angle within +-60 deg");
     check("turn-rate-dps", q.turnRateDps, std::fabs(q.turnRateDps) <= 30, "a turn rate within +-30 deg/s");
     check("sideslip-deg", q.sideslipDeg, std::fabs(q.sideslipDeg) < 60, "a sideslip within +-60 deg");
-    check("altitude-m", q.altitudeM, std::isnan(q.altitudeM) || (q.altitudeM >= -1000 && q.altitudeM <= 20000), "an altitude in [-1000, 20000] m");
+    check("altitude-m", q.altitudeM, (modelAltitude && std::isnan(q.altitudeM)) || (q.altitudeM >= -1000 && q.altitudeM <= 20000),
+          "an altitude in [-1000, 20000] m");
     check("isa-dev-c", q.isaDevC, std::fabs(q.isaDevC) <= 100, "a temperature offset within +-100 deg C");
-    check("climb-fpm", q.climbFpm, std::isnan(q.climbFpm) || std::isfinite(q.climbFpm), "finite");
+    check("climb-fpm", q.climbFpm, std::isnan(q.climbFpm) ? std::isfinite(q.gammaDeg) : std::isfinite(q.climbFpm), "finite");
 }
 
 nlohmann::ordered_json trimJson(const rotorsim::TrimResult& r) {

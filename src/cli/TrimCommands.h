@@ -30,8 +30,9 @@ int cmdLinearize(const CLI::App& sc, const TrimArgs& a);
 
 /// The range checks of a trim condition (the trim commands' and the batch's): UsageError "NAME must
 /// be ..., got V", NAME = \p name of the option's base name ("speed-kt", "climb-fpm", ...).
-/// A NaN gamma, climb or altitude is "not given" and passes.
-void checkTrimRequest(const rotorsim::TrimRequest& q, const std::function<std::string(const char*)>& name);
+/// One of gamma and climb may be NaN (not given) when the other is finite; the altitude may be NaN
+/// (the model's own, a script's default) when \p modelAltitude.
+void checkTrimRequest(const rotorsim::TrimRequest& q, const std::function<std::string(const char*)>& name, bool modelAltitude);
 /// What `rotorsim trim --json` prints for \p r (wall_s included).
 nlohmann::ordered_json trimJson(const rotorsim::TrimResult& r);
 /// What `rotorsim linearize --json` prints.
