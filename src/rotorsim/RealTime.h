@@ -4,7 +4,7 @@
 //   rotorsim::RealTimePacer pacer(60.0);       // frames of 1/60 s
 //   pacer.start();                             // frame 1 starts now (load and start-up before this)
 //   for (long k = 1; k <= n; ++k) {
-//       sim.advanceTo(t0 + k * pacer.getFramePeriod());  // frame k's work
+//       sim.advance(pacer.getFramePeriod());   // frame k's work, at the model's own step
 //       pacer.endFrame();                      // sleeps until frame k's deadline, or counts an overrun
 //   }
 //   auto s = pacer.getStats();                 // frames, overruns, worst lateness, wall time
