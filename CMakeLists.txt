@@ -121,10 +121,15 @@ add_library(rotorsim SHARED
   src/framework/Component.cpp
   src/sim/Assembly.cpp
   src/sim/Simulation.cpp
+  src/sim/SimulationHost.cpp
+  src/sim/SnapshotIO.cpp
   src/sim/Integrators.cpp
   src/sim/Recorder.cpp
   src/sim/RotorTest.cpp
   src/sim/RootHold.cpp
+  src/sim/HostLoads.cpp
+  src/sim/RealTime.cpp
+  src/capi/CApi.cpp
   src/scenario/Liftoff.cpp
   ${ROTORSIM_COMPONENTS}
   $<TARGET_OBJECTS:rotorsim_model>
@@ -153,6 +158,20 @@ add_library(rotorsim::plugin ALIAS rotorsim_plugin)
 set_target_properties(rotorsim PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
 add_library(rotorsim::rotorsim ALIAS rotorsim)
 
+# --- adapters (docs/adapters.md): shared memory, console, FlightGear output. Plain C++ on the public
+# API and the registry, kept out of the core dynamics: the CLI links them and registers their kinds ---
+find_package(Threads REQUIRED)
+add_library(rotorsim_adapters STATIC
+  src/adapters/AdapterKinds.cpp
+  src/adapters/AdapterSet.cpp
+  src/adapters/SharedMemory.cpp
+  src/adapters/Console.cpp
+  src/adapters/FlightGear.cpp
+  src/adapters/Geodetic.cpp
+)
+target_include_directories(rotorsim_adapters PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(rotorsim_adapters PUBLIC rotorsim Threads::Threads)
+
 # --- CLI: uses only the public API -----------------------------------------
 # batch studies (src/batch/, docs/batch.md): the case tables and the generator are plain C++ (the tests
 # link them too); the batch is spread over MPI ranks when MPI is found, else it runs serially
@@ -162,9 +181,9 @@ target_link_libraries(rotorsim_batch PRIVATE rotorsim nlohmann_json::nlohmann_js
 enable_language(C) # FindMPI looks for the C bindings with the C compiler
 find_package(MPI COMPONENTS C)
 add_executable(rotorsim_cli src/cli/main.cpp src/cli/FlightTestCommands.cpp src/cli/FreqrespCommand.cpp src/cli/TrimCommands.cpp
-  src/cli/BatchCommands.cpp src/batch/CaseTable.cpp src/batch/CaseRun.cpp src/batch/Journal.cpp src/batch/Parallel.cpp)
+  src/cli/RealTimeRun.cpp src/cli/BatchCommands.cpp src/batch/CaseTable.cpp src/batch/CaseRun.cpp src/batch/Journal.cpp src/batch/Parallel.cpp)
 set_target_properties(rotorsim_cli PROPERTIES OUTPUT_NAME rotorsim)
-target_link_libraries(rotorsim_cli PRIVATE rotorsim rotorsim_batch CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(rotorsim_cli PRIVATE rotorsim rotorsim_adapters rotorsim_batch CLI11::CLI11 nlohmann_json::nlohmann_json)
 if(MPI_C_FOUND)
   target_link_libraries(rotorsim_cli PRIVATE MPI::MPI_C)
   # the C API only: mpi.h would pull in the deprecated C++ bindings otherwise
@@ -175,6 +194,30 @@ else()
 endif()
 # the trim sweep's plot script (an installed rotorsim finds it in share/rotorsim/scripts; ROTORSIM_SCRIPTS overrides)
 target_compile_definitions(rotorsim_cli PRIVATE ROTORSIM_SCRIPTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scripts")
+
+# --- FMI 2.0 co-simulation FMU (docs/embedding.md): target fmu, build/rotorsim.fmu ------------------
+# binaries/linux64/rotorsim.so finds librotorsim beside it through its $ORIGIN rpath; the models are
+# its resources; modelDescription.xml is written from the FMU's variable table (fmu/FmuVariables.cpp).
+add_library(rotorsim_fmu MODULE fmu/RotorsimFmu.cpp fmu/FmuVariables.cpp)
+set_target_properties(rotorsim_fmu PROPERTIES PREFIX "" OUTPUT_NAME rotorsim
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fmu/binaries/linux64
+  BUILD_RPATH "$ORIGIN" INSTALL_RPATH "$ORIGIN" BUILD_WITH_INSTALL_RPATH ON)
+target_link_libraries(rotorsim_fmu PRIVATE rotorsim)
+target_link_options(rotorsim_fmu PRIVATE -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/fmu/exports.map)
+set_property(TARGET rotorsim_fmu APPEND PROPERTY LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fmu/exports.map)
+add_executable(describe_fmu fmu/DescribeFmu.cpp fmu/FmuVariables.cpp)
+target_link_libraries(describe_fmu PRIVATE rotorsim)
+file(GLOB ROTORSIM_MODEL_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/models/*)
+add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/rotorsim.fmu
+  COMMAND describe_fmu ${CMAKE_CURRENT_SOURCE_DIR}/models/uh60a.xml fmu/modelDescription.xml
+  COMMAND ${CMAKE_COMMAND} -E rm -rf fmu/resources
+  COMMAND ${CMAKE_COMMAND} -E copy_directory ${CMAKE_CURRENT_SOURCE_DIR}/models fmu/resources/models
+  COMMAND ${CMAKE_COMMAND} -E copy $<TARGET_SONAME_FILE:rotorsim> fmu/binaries/linux64/
+  COMMAND ${CMAKE_COMMAND} -E chdir fmu ${CMAKE_COMMAND} -E tar cf ../rotorsim.fmu --format=zip modelDescription.xml binaries resources
+  DEPENDS rotorsim_fmu describe_fmu rotorsim ${ROTORSIM_MODEL_FILES}
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+  COMMENT "Packing rotorsim.fmu")
+add_custom_target(fmu ALL DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/rotorsim.fmu)
 
 if(ROTORSIM_BUILD_TESTS)
   enable_testing()

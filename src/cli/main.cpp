@@ -3,6 +3,7 @@
 #include <unistd.h>
 #include "cli/BatchCommands.h"
 #include "cli/FlightTestCommands.h"
+#include "cli/RealTimeRun.h"
 #include "cli/TrimCommands.h"
 #include "rotorsim/Error.h"
 #include "rotorsim/Math.h"
@@ -157,7 +158,7 @@ int diverged(rotorsim::Simulation& sim, const rotorsim::DivergenceError& e, cons
     return 3;
 }
 
-int cmdRun(const Common& o) {
+int cmdRun(const Common& o, const rotorsim::cli::RealTimeArgs& rt) {
     rotorsim::ModelDesc desc = loadModel(o);
     const double span = o.duration >= 0 ? o.duration : desc.settings.duration;
     const double step = o.dt > 0 ? o.dt : desc.settings.dt;
@@ -169,7 +170,13 @@ int cmdRun(const Common& o) {
     printWarnings(sim);
     applySets(sim, o);
     try {
-        sim.advanceTo(span);
+        // host frames only for --realtime and the adapters: a plain run steps straight to the end
+        if (!rotorsim::cli::runsInFrames(rt, desc)) sim.advanceTo(span);
+        else if (!rotorsim::cli::runFrames(sim, desc, span, rt)) {
+            sim.flush();
+            std::cerr << "rotorsim: interrupted at t = " << sim.getTime() << " s; output so far kept in " << opts.csvPath << "\n";
+            return 130;
+        }
     } catch (const rotorsim::DivergenceError& e) {
         return diverged(sim, e, opts.csvPath);
     }
@@ -436,6 +443,8 @@ void checkNumbers(CLI::App* sc, const Common& o) {
 } // namespace
 
 int main(int argc, char** argv) {
+    // the adapters' model-file elements (<shared_memory>, <console>, <flightgear>) for every subcommand
+    rotorsim::cli::registerAdapters();
     CLI::App app{"rotorsim: blade-element rotorcraft flight mechanics on a Simbody multibody tree"};
     app.require_subcommand(1);
     Common o;
@@ -448,6 +457,8 @@ int main(int argc, char** argv) {
     run->add_option("--out", o.out, "CSV output file (default: MODELNAME.csv)");
     run->add_option("--mass-change", o.massChanges,
                     "change a part's mass while running: T:PART:MASS[:CX,CY,CZ[:IXX,IYY,IZZ]] (SI, part frame); repeatable");
+    rotorsim::cli::RealTimeArgs realTime;
+    rotorsim::cli::addRealTimeOptions(run, realTime);
     auto* bench = app.add_subcommand("bench", "time a fixed-step run: wall_s, sim_s, rtf, us_per_step, p99_us_per_step");
     addModelOptions(bench, o);
     bench->add_option("--duration", o.duration, "simulated time [s] (default 2)");
@@ -495,7 +506,7 @@ int main(int argc, char** argv) {
     try {
         CLI::App* sc = app.get_subcommands().front();
         checkNumbers(sc, o);
-        if (run->parsed()) return cmdRun(o);
+        if (run->parsed()) return cmdRun(o, realTime);
         if (bench->parsed()) return cmdBench(o);
         if (liftoff->parsed()) return cmdLiftoff(o);
         if (props->parsed()) return cmdProps(o, glob, markdown);
