@@ -165,6 +165,14 @@ if(ROTORSIM_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
+# --- libFuzzer targets (clang only; scripts/fuzz.sh, docs/reliability.md): the model reader from a
+# string, the CSV table reader, the unit parser. The fuzz build reads no plugins. ---------------
+option(ROTORSIM_FUZZ "Build the libFuzzer targets in fuzz/ (needs clang and -fsanitize=fuzzer-no-link in the flags)" OFF)
+if(ROTORSIM_FUZZ)
+  target_compile_definitions(rotorsim_model PRIVATE ROTORSIM_FUZZING)
+  add_subdirectory(fuzz)
+endif()
+
 # --- micro-benchmarks (Google Benchmark), not part of the suite: bench/ and docs/performance.md ---
 find_package(benchmark CONFIG QUIET)
 if(benchmark_FOUND)

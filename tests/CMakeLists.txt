@@ -39,6 +39,8 @@ set(ROTORSIM_TESTS
   test_heave
   test_trim
   test_sweep
+  test_threads
+  test_reliability
 )
 # tests that fly the 2-DOF example plugin's model: the plugin from the tree's plugin directory
 set(ROTORSIM_TEST_PLUGIN_DIR ${CMAKE_BINARY_DIR}/plugins)
@@ -64,6 +66,10 @@ foreach(t ${ROTORSIM_TESTS})
     gtest_discover_tests(${t} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
   endif()
 endforeach()
+
+# two Simulations in two std::threads (docs/reliability.md: the ThreadSanitizer run)
+find_package(Threads REQUIRED)
+target_link_libraries(test_threads PRIVATE Threads::Threads)
 
 # --- extensions: the example plugins (examples/plugins) built in the tree as well, with their
 # checks, and plugins that must be refused (tests/plugins) ------------------------------------

@@ -137,7 +137,15 @@ TEST(Airfoil, EquationForm) {
     const rotorsim::aero::LinearAirfoil a(p);
     EXPECT_NEAR(a.calc(0.1, 0.5).cl, 0.57, 1e-12);
     EXPECT_NEAR(a.calc(0.1, 0.5).cd, 0.008 + 0.3 * 0.01, 1e-12);
-    EXPECT_LT(std::fabs(a.calc(0.5, 0).cl), 1.2); // stalled: flat plate
+    // stalled (5.7 x 0.5 rad > cl_max): a flat plate, normal force coefficient 2 (the default; a flat
+    // plate across the flow of infinite aspect ratio has a drag coefficient of about 2, Hoerner,
+    // Fluid-Dynamic Drag, 1965, ch. 3), resolved into lift and drag:
+    // cl = 2 sin a cos a, cd = cd0 + 2 sin^2 a
+    for (double alpha : {0.5, 1.0, -0.7, 2.5}) {
+        const auto c = a.calc(alpha, 0);
+        EXPECT_NEAR(c.cl, 2.0 * std::sin(alpha) * std::cos(alpha), 1e-12) << alpha;
+        EXPECT_NEAR(c.cd, 0.008 + 2.0 * std::sin(alpha) * std::sin(alpha), 1e-12) << alpha;
+    }
     EXPECT_NEAR(a.calc(rt::kPi, 0).cl, 0, 1e-12);
 }
 

@@ -101,7 +101,11 @@ TEST(PittPeters, CollectiveStepTimeConstant) {
     }
     const double sigma = 4 * kChord / (rt::kPi * kR);
     const double lm = 0.5 * (l1 + l2); // linearise about the middle of the step
-    const double expected = rt::kPi > 0 ? rotorsim::aero::kPittPetersM0 / (4 * lm + sigma * kA / 4) / kOmega : 0;
+    // the apparent mass of the uniform inflow state, 8 / (3 pi) [Pitt & Peters, Theoretical prediction of
+    // dynamic-inflow derivatives, Vertica 5 (1981), the M matrix's first element]: written here, not
+    // taken from the library's constant, so a wrong constant there fails this test
+    const double m11 = 8.0 / (3.0 * rt::kPi);
+    const double expected = m11 / (4 * lm + sigma * kA / 4) / kOmega;
     std::printf("[ measured ] Pitt-Peters collective step: time constant %.5f s vs %.5f s (%+.2f %%)\n", tc, expected,
                 100 * (tc / expected - 1));
     EXPECT_NEAR(tc / expected, 1, kTimeConstantTol);
@@ -143,10 +147,12 @@ TEST(Momentum, ClimbForwardFlightAndDescent) {
     // windmill brake (lc < -2 lh): lambda_i = -lc/2 - sqrt((lc/2)^2 - lh^2)
     const double ld = -3 * lh;
     EXPECT_NEAR(solveMomentumInflow(CT, 0, ld), -ld / 2 - std::sqrt(ld * ld / 4 - lh * lh), 1e-10);
-    // vortex-ring band: finite, positive, no blow-up, for every descent rate
-    for (double k = 0; k <= 2.5; k += 0.05) {
-        const double li = solveMomentumInflow(CT, 0.0, -k * lh);
-        EXPECT_TRUE(std::isfinite(li) && li > 0) << k;
+    // descent slower than 2 v_h (the vortex-ring band, where momentum theory has no physical root of
+    // its own): the normal working state's closed form continued from hover,
+    // lambda_i = -lc/2 + sqrt((lc/2)^2 + lh^2) [Johnson, Helicopter Theory, 4.1], no jump at any rate
+    for (double k = 0; k < 2.0; k += 0.05) {
+        const double lcd = -k * lh;
+        EXPECT_NEAR(solveMomentumInflow(CT, 0.0, lcd), -lcd / 2 + std::sqrt(lcd * lcd / 4 + lh * lh), 1e-10) << k;
     }
 }
 
@@ -178,8 +184,9 @@ TEST(Momentum, FastAxialDescentSettlesOnTheWindmillBrakeState) {
         const double lc = -k * lh;
         const double windmill = -lc / 2 - std::sqrt(lc * lc / 4 - lh * lh);
         const double normal = -lc / 2 + std::sqrt(lc * lc / 4 + lh * lh);
-        // the state's own equation holds still on the normal-state continuation...
-        EXPECT_NEAR(CT - 2 * std::fabs(lc + normal) * normal, 0, 1e-15);
+        // on the normal-state continuation the state's own equation stands still (rate 0); the library
+        // steers the state off it, towards the smaller windmill-brake root...
+        EXPECT_LT(steerMomentumInflowRate(0.0, normal, CT, 0, lc, kPittPetersM0), 0) << "descent " << k << " lambda_h";
         // ...the integrated state leaves it, and every start ends on the windmill brake
         for (double start : {normal, 1.2 * normal, lh, 0.0}) {
             const double l = integrateMeanInflow(start, CT, 0, lc);

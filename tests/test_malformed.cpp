@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <regex>
+#include <set>
 
 namespace fs = std::filesystem;
 
@@ -44,7 +45,18 @@ std::vector<fs::path> malformedFiles() {
     return out;
 }
 
-TEST(Malformed, AtLeastTwelveDistinctCases) { EXPECT_GE(malformedFiles().size(), 12u); }
+// The files are distinct cases: each has its expect comment, and no two expect the same element and
+// reason (a copied file would add nothing); at least twelve of them.
+TEST(Malformed, AtLeastTwelveDistinctCases) {
+    std::set<std::pair<std::string, std::string>> seen;
+    for (const auto& f : malformedFiles()) {
+        const Expect ex = readExpect(f);
+        EXPECT_GE(ex.line, 1) << f.filename() << ": missing or bad expect comment";
+        EXPECT_FALSE(ex.text.empty()) << f.filename() << ": the expect comment names no reason";
+        EXPECT_TRUE(seen.emplace(ex.element, ex.text).second) << f.filename() << " repeats another file's case";
+    }
+    EXPECT_GE(seen.size(), 12u);
+}
 
 TEST(Malformed, EachGivesFileLineElementAndReason) {
     for (const auto& f : malformedFiles()) {

@@ -37,8 +37,8 @@ void addCondition(CLI::App* c, TrimArgs& a) {
     climb->excludes(gamma);
     c->add_option("--turn-rate-dps", a.turnRateDps, "steady coordinated turn [deg/s], right positive");
     c->add_option("--sideslip-deg", a.sideslipDeg, "sideslip [deg] (wind from the right positive)");
-    c->add_option("--altitude-m", a.altitudeM, "ISA altitude [m] (default 0)");
-    c->add_option("--isa-dev-c", a.isaDevC, "temperature offset from ISA [deg C] (default 0)");
+    c->add_option("--altitude-m", a.altitudeM, "ISA altitude [m] (default: the model's <atmosphere> altitude)");
+    c->add_option("--isa-dev-c", a.isaDevC, "temperature offset from ISA [deg C] (default: the model's <atmosphere> offset)");
     c->add_flag("--json", a.json, "print one JSON object");
 }
 
@@ -54,7 +54,7 @@ void check(const CLI::App& sc, const char* opt, double v, bool ok, const char* w
     if (given(sc, opt) && !(std::isfinite(v) && ok)) throw UsageError(std::string(opt) + " must be " + what + ", got " + std::to_string(v));
 }
 
-rotorsim::TrimCondition condition(const CLI::App& sc, const TrimArgs& a, double speedKt) {
+rotorsim::TrimCondition condition(const CLI::App& sc, const TrimArgs& a, double speedKt, const rotorsim::Simulation& sim) {
     check(sc, "--speed-kt", a.speedKt, a.speedKt >= 0 && a.speedKt < 400, "an airspeed in knots in [0, 400)");
     check(sc, "--gamma-deg", a.gammaDeg, std::fabs(a.gammaDeg) < 60, "a flight-path angle within +-60 deg");
     check(sc, "--turn-rate-dps", a.turnRateDps, std::fabs(a.turnRateDps) <= 30, "a turn rate within +-30 deg/s");
@@ -70,7 +70,12 @@ rotorsim::TrimCondition condition(const CLI::App& sc, const TrimArgs& a, double 
     q.sideslipDeg = a.sideslipDeg;
     q.altitudeM = a.altitudeM;
     q.isaDevC = a.isaDevC;
-    return rotorsim::trimCondition(q);
+    rotorsim::TrimCondition c = rotorsim::trimCondition(q);
+    // without the options, the model's own air (its <atmosphere> altitude and temperature offset)
+    if (!given(sc, "--altitude-m") && sim.hasProperty("atmosphere/altitude_m")) c.altitude = sim.getProperty("atmosphere/altitude_m");
+    if (!given(sc, "--isa-dev-c") && sim.hasProperty("atmosphere/temperature_offset_K"))
+        c.isaDeviation = sim.getProperty("atmosphere/temperature_offset_K");
+    return c;
 }
 
 rotorsim::ModelDesc airborneModel(const TrimArgs& a) {
@@ -144,7 +149,7 @@ CLI::App* addLinearizeCommand(CLI::App& app, TrimArgs& a) {
 int cmdTrim(const CLI::App& sc, const TrimArgs& a) {
     rotorsim::Simulation sim(airborneModel(a));
     rotorsim::Trimmer t(sim, trimOptions(showProgress(a)));
-    const rotorsim::TrimResult r = t.trim(condition(sc, a, a.speedKt));
+    const rotorsim::TrimResult r = t.trim(condition(sc, a, a.speedKt, sim));
     if (showProgress(a)) std::fprintf(stderr, "\n");
     printTrim(r, a.json);
     if (!r.converged) std::cerr << "rotorsim: no trim: " << r.limit << "\n";
@@ -163,7 +168,7 @@ int cmdTrimSweep(const CLI::App& sc, const TrimArgs& a) {
     int failed = 0;
     bool header = false;
     for (size_t k = 0; k < speeds.size(); ++k) {
-        const rotorsim::TrimResult r = t.trim(condition(sc, a, speeds[k]));
+        const rotorsim::TrimResult r = t.trim(condition(sc, a, speeds[k], sim));
         const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
         if (showProgress(a))
             std::fprintf(stderr, "trim-sweep: %g kt (%zu of %zu) %s, %.0f s, about %.0f s left\n", speeds[k], k + 1, speeds.size(),
@@ -196,7 +201,7 @@ int cmdTrimSweep(const CLI::App& sc, const TrimArgs& a) {
 int cmdLinearize(const CLI::App& sc, const TrimArgs& a) {
     rotorsim::Simulation sim(airborneModel(a));
     rotorsim::Trimmer t(sim, trimOptions(showProgress(a)));
-    const rotorsim::TrimResult r = t.trim(condition(sc, a, a.speedKt));
+    const rotorsim::TrimResult r = t.trim(condition(sc, a, a.speedKt, sim));
     if (!r.converged) {
         std::cerr << "rotorsim: no trim: " << r.limit << "\n";
         return 4;

@@ -122,6 +122,12 @@ rotorsim::ModelDesc loadModel(const Common& o) {
         auto mc = parseMassChange(m);
         if (!desc.findPart(mc.part)) throw UsageError("--mass-change: unknown part '" + mc.part + "'");
         desc.massChanges.push_back(mc);
+        // the checks a model file's <mass_change> gets (finite, physical, no massless free root)
+        try {
+            rotorsim::checkModel(desc);
+        } catch (const rotorsim::ModelError& e) {
+            throw UsageError("--mass-change '" + m + "': " + e.getMessage());
+        }
     }
     return desc;
 }
@@ -430,6 +436,8 @@ void checkNumbers(CLI::App* sc, const Common& o) {
     check("--duration", o.duration, o.duration > 0, "a positive time [s]");
     check("--output-interval", o.outInterval, o.outInterval >= 0, "0 (every step) or a positive interval [s]");
     check("--warmup", o.warmup, o.warmup >= 0, "a time >= 0 [s]");
+    if (sc->get_option_no_throw("--out") && sc->count("--out") && o.out.empty())
+        throw UsageError("--out needs a file name (it is empty)");
 }
 
 } // namespace
@@ -511,8 +519,15 @@ int main(int argc, char** argv) {
     } catch (const rotorsim::DivergenceError& e) {
         std::cerr << "rotorsim: " << e.what() << "\n";
         return 3;
+    } catch (const std::bad_alloc&) {
+        std::cerr << "rotorsim: error: out of memory\n";
+        return 2;
     } catch (const std::exception& e) {
-        std::cerr << "rotorsim: error: " << e.what() << "\n";
+        // not one of rotorsim's errors: a check is missing before the multibody library (whose
+        // multi-line text is no message for a user); one line, never the library's text
+        std::cerr << "rotorsim: error: internal error: the model or request reached the solver unchecked (please report it with the "
+                     "model file)\n";
+        (void)e;
         return 2;
     }
 }

@@ -397,7 +397,7 @@ plugin::ComponentKind bladeElementRotorKind() {
         {"stations/@distribution", "", "uniform", "uniform, equal_annulus", "uniform widths, or equal annulus areas with a separately sized tip element"},
         {"stations/tip_width", "", "0.05", "0 < tip_width < 1 - root_cutout (equal_annulus)", "r/R width of the tip element (equal_annulus only)"},
         {"tip_loss/@model", "", "none (without tip_loss)", "none, factor, prandtl", "no tip loss, B R cut-off, or Prandtl's F"},
-        {"tip_loss/factor", "", "required for factor, else 0.97", "(0, 1], > root_cutout", "B: no lift outboard of B R"},
+        {"tip_loss/factor", "", "required for model=\"factor\" (an error for none and prandtl)", "(0, 1], > root_cutout", "B: no lift outboard of B R"},
         {"inflow/@model", "", "uniform", "a registered inflow kind (see the inflow models)", "the inflow model; its own attributes are in its section below"},
         {"ground_effect/@model", "", "off (without ground_effect)", "cheeseman_bennett",
          "the blades see k lambda_i, k = 1 - (R/4z)^2 / (1 + (mu/lambda_i)^2), z the hub height above the ground plane"},

@@ -94,6 +94,7 @@ void instantiate(const ModelDesc&, const RotorDesc& r, plugin::ComponentList& ou
 void read(xml::Elem& d, plugin::ReadContext& ctx) {
     ctx.rotor->drive.mode = DriveMode::Geared;
     xml::readGearedDrive(d, ctx.rotor->drive);
+    if (ctx.rotor->drive.gearedTo == ctx.rotor->name) d.fail("rotor '" + ctx.rotor->name + "' cannot be geared to itself");
 }
 
 } // namespace
@@ -107,9 +108,9 @@ plugin::ComponentKind gearedDriveKind() {
     k.settings = {
         {"@rotor", "", "required", "another compact rotor of the model", "the driving rotor; the reaction -gear_ratio x shaft torque acts on its hub"},
         {"gear_ratio", "", "required", "> 0", "this rotor's speed / the driving rotor's"},
-        {"shaft_stiffness", "N*m/rad", "automatic: shaft mode at 2.5 x the rated speed on this rotor's inertia", "> 0 (0 or less: automatic)",
+        {"shaft_stiffness", "N*m/rad", "automatic: shaft mode at 2.5 x the rated speed on this rotor's inertia", "> 0 (leave out for automatic)",
          "torsional stiffness of the shaft (parameter drive/shaft_stiffness_N_m_rad)"},
-        {"shaft_damping", "N*m*s/rad", "automatic: damping ratio 0.5", ">= 0 (negative: automatic)", "damping of the shaft (parameter drive/shaft_damping_N_m_s_rad)"},
+        {"shaft_damping", "N*m*s/rad", "automatic: damping ratio 0.5", ">= 0 (leave out for automatic)", "damping of the shaft (parameter drive/shaft_damping_N_m_s_rad)"},
     };
     k.read = read;
     k.instantiateForRotor = instantiate;

@@ -120,11 +120,7 @@ plugin::ComponentKind kind(const char* mode, void (*rd)(xml::Elem&, plugin::Read
 plugin::ComponentKind prescribedDriveKind() {
     plugin::ComponentKind k = kind("prescribed", read<DriveMode::PrescribedSpeed>, "the hub turns at the rotor's rated speed exactly", true);
     k.snippet = R"(<drive mode="prescribed"/>)";
-    k.settings = {
-        {"torque", "N*m", "0", "any", "accepted and not used by this mode (the reader shared with torque and governor)"},
-        {"gain", "N*m*s/rad", "0", ">= 0", "accepted and not used by this mode"},
-        {"max_torque", "N*m", "unlimited", "> 0", "accepted and not used by this mode"},
-    };
+    k.settings = {}; // no settings: a <torque>, <gain> or <max_torque> here is an error (it would do nothing)
     return k;
 }
 plugin::ComponentKind torqueDriveKind() {
@@ -132,8 +128,6 @@ plugin::ComponentKind torqueDriveKind() {
     k.snippet = R"(<drive mode="torque"><torque value="1500" unit="N*m"/></drive>)";
     k.settings = {
         {"torque", "N*m", "0", "any", "the constant torque on the hub (input rotor/NAME/drive/torque_N_m)"},
-        {"gain", "N*m*s/rad", "0", ">= 0", "accepted and not used by this mode (the reader shared with governor)"},
-        {"max_torque", "N*m", "unlimited", "> 0", "accepted and not used by this mode"},
     };
     return k;
 }
@@ -155,11 +149,7 @@ plugin::ComponentKind governorDriveKind() {
 plugin::ComponentKind freeDriveKind() {
     plugin::ComponentKind k = kind("free", read<DriveMode::Free>, "no drive torque: the rotor coasts", false);
     k.snippet = R"(<drive mode="free"/>)";
-    k.settings = {
-        {"torque", "N*m", "0", "any", "accepted and not used by this mode (the reader shared with torque and governor)"},
-        {"gain", "N*m*s/rad", "0", ">= 0", "accepted and not used by this mode"},
-        {"max_torque", "N*m", "unlimited", "> 0", "accepted and not used by this mode"},
-    };
+    k.settings = {}; // no settings: a <torque>, <gain> or <max_torque> here is an error (it would do nothing)
     return k;
 }
 

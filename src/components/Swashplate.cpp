@@ -215,7 +215,7 @@ plugin::ComponentKind swashplateKind() {
          "pitch_link: a stiff spring-damper pitch link, reaction on the hub; constraint: the pitch held on the swashplate exactly (slower)"},
         {"rotor/swashplate/stiffness", "N*m/rad", "automatic: pitch mode at 10/rev on the inertia outboard of the feathering hinge",
          ">= 0 (0: automatic); pitch_link only", "pitch-link stiffness"},
-        {"rotor/swashplate/damping", "N*m*s/rad", "automatic: damping ratio 0.3", ">= 0 (negative: automatic); pitch_link only",
+        {"rotor/swashplate/damping", "N*m*s/rad", "automatic: damping ratio 0.3", ">= 0 (leave out for automatic); pitch_link only",
          "pitch-link damping"},
     };
     k.instantiate = instantiate;

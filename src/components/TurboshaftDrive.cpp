@@ -386,7 +386,7 @@ plugin::ComponentKind turboshaftDriveKind() {
         {"governor_ki", "1/s", "2", ">= 0", "governor integral gain"},
         {"governor_collective_gain", "1/rad", "0", ">= 0", "collective anticipator: fuel + K (theta0 - theta_ref) above theta_ref"},
         {"governor_collective_reference", "rad", "0", "any", "theta_ref of the anticipator"},
-        {"flight_idle_fuel", "", "0.3", "any (not checked)", "fuel flow at flight idle (1 at 100 %)"},
+        {"flight_idle_fuel", "", "0.3", "(0, 1]", "fuel flow at flight idle (1 at 100 %)"},
         {"engine", "", "at least one", "", "one turboshaft, numbered across the aircraft: properties engine[1]/..., engine[2]/..."},
         {"engine/@name", "", "required", "unique in the drive", "its name (old channel names NAME_ENGINE_...)"},
         {"engine/rated_torque", "N*m", "required", "> 0", "turbine torque at Ng = 1 and rated turbine speed"},

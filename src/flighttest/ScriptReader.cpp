@@ -4,6 +4,7 @@
 // reader's strict kind: an unknown element or attribute, a missing one, a bad number is an error
 // "FILE:LINE: <element>: reason".
 #include "flighttest/ScriptXml.h"
+#include "model/Table.h"
 #include "rotorsim/Simulation.h"
 
 #include <tinyxml2.h>
@@ -154,14 +155,9 @@ ScriptDesc parse(const std::string& text, const xml::Ctx& ctx) {
 namespace fs = std::filesystem;
 
 ScriptDesc loadScript(const std::string& path) {
-    std::error_code ec;
-    if (fs::is_directory(path, ec)) throw ModelError(path, 0, "", "is a directory, not a script file");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw ModelError(path, 0, "", "cannot open script file");
-    std::stringstream ss;
-    ss << in.rdbuf();
+    const std::string text = readBoundedFile(path, kMaxModelFileBytes, "script file");
     const std::string dir = fs::path(path).parent_path().string();
-    return script::parse(ss.str(), xml::Ctx{path, dir, ""});
+    return script::parse(text, xml::Ctx{path, dir, ""});
 }
 
 ScriptDesc loadScriptFromString(const std::string& text, const std::string& sourceName) {

@@ -4,6 +4,10 @@
 
 namespace rotorsim {
 
+/// A positive mass is at least 1 mg (docs/model-format.md, "Physical ranges"): 5e-324 kg is no part
+/// of an aircraft and makes the multibody solver's mass matrix singular; 0 is a massless part.
+inline constexpr double kMinPositiveMass = 1e-6; // [kg]
+
 /// Combine two mass properties given in the same frame (parallel-axis theorem).
 MassProperties combineMass(const MassProperties& a, const MassProperties& b);
 /// Shift a mass property's frame origin: the result is expressed in a frame

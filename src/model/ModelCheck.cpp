@@ -7,7 +7,9 @@
 #include "rotorsim/Model.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <set>
 
@@ -75,11 +77,19 @@ void principalMoments(const MassProperties& m, double ev[3]) {
 
 namespace {
 
+std::string xmlNum(double v) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%g", v);
+    return b;
+}
+
 void checkMass(const MassProperties& m, const std::string& file, int line, const std::string& what) {
     const double v[] = {m.mass, m.com.x, m.com.y, m.com.z, m.Ixx, m.Iyy, m.Izz, m.Ixy, m.Ixz, m.Iyz};
     for (double x : v)
         if (!std::isfinite(x)) throw ModelError(file, line, "part", what + ": mass properties must be finite");
     if (m.mass < 0) throw ModelError(file, line, "part", what + ": negative mass " + std::to_string(m.mass) + " kg");
+    if (m.mass > 0 && m.mass < kMinPositiveMass)
+        throw ModelError(file, line, "part", what + ": mass " + xmlNum(m.mass) + " kg is below 1e-6 kg (1 mg): 0 (massless) or a real mass");
     double ev[3];
     principalMoments(m, ev);
     const double scale = std::max({std::fabs(ev[0]), std::fabs(ev[1]), std::fabs(ev[2]), 1e-12});
@@ -179,8 +189,10 @@ void checkPartBody(const PartDesc& p, bool terminal) {
                              "part '" + p.name + "' has no inertia about its hinge axis (singular)");
     }
     const auto& ax = p.joint.axis; // the reader normalises it; a description built in C++ may not
-    if (p.joint.type == JointType::Slider && !(ax.x * ax.x + ax.y * ax.y + ax.z * ax.z > 1e-24))
-        throw ModelError(p.sourceFile, p.sourceLine, "joint", "slider joint of part '" + p.name + "' has a zero axis");
+    const bool hasAxis = p.joint.type == JointType::Slider || p.joint.type == JointType::Pin;
+    if (hasAxis && !(ax.x * ax.x + ax.y * ax.y + ax.z * ax.z > 1e-24 && std::isfinite(ax.x + ax.y + ax.z)))
+        throw ModelError(p.sourceFile, p.sourceLine, "joint",
+                         std::string(p.joint.type == JointType::Pin ? "pin" : "slider") + " joint of part '" + p.name + "' has a zero or non-finite axis");
     const auto& s = p.joint.spring;
     if (s.stiffness < 0 || s.damping < 0)
         throw ModelError(p.sourceFile, p.sourceLine, "joint", "negative hinge stiffness or damping on '" + p.name + "'");
@@ -240,6 +252,12 @@ void checkRotors(ModelDesc& model) {
         if (!p.rotor.empty() && !rotorNames.count(p.rotor))
             throw ModelError(p.sourceFile, p.sourceLine, "part", "part '" + p.name + "' names unknown rotor '" + p.rotor + "'");
     }
+    const auto& fc = model.flightControls;
+    for (const auto& r : model.rotors)
+        if (fc.enabled && (r.name == fc.rotor || r.name == fc.tailRotor) && r.controls.sourceLine > 0)
+            throw ModelError(r.sourceFile, r.controls.sourceLine, "controls",
+                             "rotor '" + r.name + "' is flown by <flight_controls> (line " + std::to_string(fc.sourceLine) +
+                                 "), which sets its swashplate: these controls would be ignored (set the pilot's <pilot> instead)");
     if (model.flightControls.enabled && !rotorNames.count(model.flightControls.rotor))
         throw ModelError(file, model.flightControls.sourceLine, "flight_controls",
                          "flight_controls names unknown rotor '" + model.flightControls.rotor + "'");
@@ -261,7 +279,51 @@ void checkRotors(ModelDesc& model) {
     for (const auto& c : model.massChanges) {
         const PartDesc* p = model.findPart(c.part);
         if (!p) throw ModelError(file, c.sourceLine, "mass_change", "unknown part '" + c.part + "'");
+        if (!std::isfinite(c.time) || c.time < 0) throw ModelError(file, c.sourceLine, "mass_change", "the time must be finite and >= 0");
         checkMass(c.mass, file, c.sourceLine, "mass change of '" + c.part + "'");
+        // the part after the change is a part like any other: no massless free root, no massless leaf
+        PartDesc after = *p;
+        after.mass = c.mass;
+        after.sourceFile = file;
+        after.sourceLine = c.sourceLine;
+        bool terminal = true;
+        for (const auto& q : model.parts) terminal = terminal && q.parent != p->name;
+        checkPartBody(after, terminal);
+    }
+}
+
+/// Names unique per kind (docs/model-format.md): each names a branch of the property tree
+/// (contact/NAME, airframe/NAME, engine NAME of a rotor), so two of a kind would be one property twice.
+/// A name is a segment of property paths and of the default CSV file name: letters, digits, '_', '-'
+/// and '.', at most 100 characters ("rotor/main", "contact/skid_lf"; no '/', space or glob character).
+void checkName(const std::string& name, const std::string& file, int line, const char* element) {
+    if (name.empty()) throw ModelError(file, line, element, std::string("empty name: a <") + element + "> needs a name");
+    bool ok = name.size() <= 100 && name != "." && name != "..";
+    for (char c : name) ok = ok && (std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.');
+    if (!ok)
+        throw ModelError(file, line, element, "name '" + name + "': a name has at most 100 letters, digits, '_', '-' or '.' "
+                                              "(it is a segment of the property paths)");
+}
+
+void checkUniqueNames(const ModelDesc& model) {
+    std::map<std::string, int> contacts, bodies;
+    auto once = [](std::map<std::string, int>& seen, const std::string& name, const std::string& file, int line, const char* element) {
+        checkName(name, file, line, element);
+        const auto [it, fresh] = seen.emplace(name, line);
+        if (!fresh)
+            throw ModelError(file, line, element, std::string("duplicate <") + element + "> name '" + name + "' (the first is on line " +
+                                                      std::to_string(it->second) + ")");
+    };
+    for (const auto& p : model.parts) {
+        checkName(p.name, p.sourceFile, p.sourceLine, "part");
+        for (const auto& c : p.contacts) once(contacts, c.name, p.sourceFile, c.sourceLine, "contact");
+        for (const auto& b : p.aeroBodies) once(bodies, b.name, p.sourceFile, b.sourceLine, "aero_body");
+    }
+    for (const auto& b : model.baileyRotors) checkName(b.name, b.sourceFile, b.sourceLine, "bailey_rotor");
+    for (const auto& r : model.rotors) {
+        checkName(r.name, r.sourceFile, r.sourceLine, "rotor");
+        std::map<std::string, int> engines;
+        for (const auto& e : r.engines.engines) once(engines, e.name, r.sourceFile, r.sourceLine, "engine");
     }
 }
 
@@ -279,6 +341,7 @@ void checkModel(ModelDesc& model) {
         if (p.parent != "ground") ++children[p.parent];
     for (const auto& p : model.parts) checkPartBody(p, children[p.name] == 0);
     sortParentsFirst(model, root);
+    checkUniqueNames(model);
 
     checkRotors(model);
 }

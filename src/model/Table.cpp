@@ -11,19 +11,56 @@
 #include <limits>
 #include <sstream>
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 namespace rotorsim {
 
 double Table1::eval(double xq) const { return interpolateLinear(x, y, xq); }
 
+std::string readBoundedFile(const std::string& path, size_t maxBytes, const std::string& what, const std::string& refFile,
+                            int refLine, const std::string& refElement) {
+    auto fail = [&](const std::string& why) -> void {
+        if (refFile.empty()) throw ModelError(path, 1, "", why);
+        throw ModelError(refFile, refLine, refElement, what + " '" + path + "': " + why);
+    };
+    // O_NONBLOCK: opening a FIFO without a writer returns at once (then refused as not a regular file)
+    const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+    if (fd < 0) fail("cannot open " + what);
+    struct stat st {};
+    std::string text;
+    std::string why;
+    if (::fstat(fd, &st) != 0) why = "cannot read " + what;
+    else if (S_ISDIR(st.st_mode)) why = "is a directory, not a " + what;
+    else if (!S_ISREG(st.st_mode)) why = "is not a regular file (a device or a FIFO): a " + what + " must be a file";
+    else if (static_cast<unsigned long long>(st.st_size) > maxBytes)
+        why = "the " + what + " has " + std::to_string(st.st_size) + " bytes, more than the limit of " + std::to_string(maxBytes);
+    else {
+        text.resize(static_cast<size_t>(st.st_size));
+        size_t got = 0;
+        while (got < text.size()) {
+            const ssize_t n = ::read(fd, &text[got], text.size() - got);
+            if (n <= 0) break;
+            got += static_cast<size_t>(n);
+        }
+        text.resize(got); // a file that shrank while read: what was there
+    }
+    ::close(fd);
+    if (!why.empty()) fail(why);
+    return text;
+}
+
 std::vector<std::vector<double>> readCsv(const std::string& path, const std::string& refFile,
                                          int refLine, const std::string& refElement, std::vector<int>* rowLines) {
-    std::ifstream in(path);
-    if (!in)
-        throw ModelError(refFile, refLine, refElement, "cannot open table file '" + path + "'");
+    std::istringstream in(readBoundedFile(path, kMaxTableFileBytes, "table file", refFile, refLine, refElement));
     std::vector<std::vector<double>> rows;
     std::string line;
     int lineNo = 0;
     while (std::getline(in, line)) {
+        if (rows.size() >= kMaxTableRows)
+            throw ModelError(path, lineNo + 1, refElement, "more than " + std::to_string(kMaxTableRows) + " rows (table referenced from " +
+                                                                 refFile + ":" + std::to_string(refLine) + ")");
         ++lineNo;
         const auto hash = line.find('#');
         if (hash != std::string::npos) line.erase(hash);
@@ -32,6 +69,9 @@ std::vector<std::vector<double>> readCsv(const std::string& path, const std::str
         std::stringstream ss(line);
         std::string cell;
         while (std::getline(ss, cell, ',')) {
+            if (row.size() >= kMaxTableColumns)
+                throw ModelError(path, lineNo, refElement, "more than " + std::to_string(kMaxTableColumns) + " cells in a row (table referenced from " +
+                                                               refFile + ":" + std::to_string(refLine) + ")");
             const auto b = cell.find_first_not_of(" \t\r");
             if (b == std::string::npos) {
                 row.push_back(std::numeric_limits<double>::quiet_NaN());

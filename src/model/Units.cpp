@@ -1,13 +1,22 @@
 #include "model/Units.h"
+#include "rotorsim/Error.h"
 #include "rotorsim/Math.h"
 
 #include <cctype>
+#include <cerrno>
+#include <cstdlib>
 #include <cmath>
 #include <map>
 #include <sstream>
 
 namespace rotorsim::units {
 namespace {
+
+// Bounds of a unit string (docs/model-format.md "Rules that hold everywhere"): a power beyond 9 is
+// no physical unit and km^400 overflows a double; a unit string of more than 200 characters is not
+// one a person wrote.
+constexpr long kMaxUnitPower = 9;
+constexpr size_t kMaxUnitLength = 200;
 
 struct Base {
     double scale;
@@ -50,29 +59,36 @@ bool parseUnit(const std::string& unitIn, Parsed& out, std::string& why) {
     for (char c : unitIn)
         if (!std::isspace(static_cast<unsigned char>(c))) unit += c;
     if (unit.empty()) { why = "empty unit"; return false; }
+    if (unit.size() > kMaxUnitLength) { why = "unit of " + std::to_string(unit.size()) + " characters (at most " + std::to_string(kMaxUnitLength) + ")"; return false; }
     int sign = +1;
     size_t i = 0;
     while (i < unit.size()) {
         size_t j = i;
         while (j < unit.size() && unit[j] != '*' && unit[j] != '/') ++j;
         std::string tok = unit.substr(i, j - i);
-        if (tok.empty()) { why = "malformed unit '" + unitIn + "'"; return false; }
+        if (tok.empty()) { why = "malformed unit '" + oneLine(unitIn) + "'"; return false; }
         int power = 1;
         size_t caret = tok.find('^');
         if (caret != std::string::npos) {
             std::string p = tok.substr(caret + 1);
             tok = tok.substr(0, caret);
             char* end = nullptr;
-            long v = std::strtol(p.c_str(), &end, 10);
+            errno = 0;
+            const long v = std::strtol(p.c_str(), &end, 10);
             if (p.empty() || *end != '\0') {
-                why = "bad power '" + p + "' in unit '" + unitIn + "'";
+                why = "bad power '" + p + "' in unit '" + oneLine(unitIn) + "'";
+                return false;
+            }
+            if (errno == ERANGE || v < -kMaxUnitPower || v > kMaxUnitPower) {
+                why = "power '" + p + "' in unit '" + oneLine(unitIn) + "' is out of range (at most " +
+                      std::to_string(kMaxUnitPower) + " in magnitude)";
                 return false;
             }
             power = static_cast<int>(v);
         }
         auto it = baseUnits().find(tok);
         if (it == baseUnits().end()) {
-            why = "unknown unit '" + tok + "' in '" + unitIn + "'";
+            why = "unknown unit '" + oneLine(tok) + "' in '" + oneLine(unitIn) + "'";
             return false;
         }
         const int p = sign * power;
@@ -81,9 +97,33 @@ bool parseUnit(const std::string& unitIn, Parsed& out, std::string& why) {
         if (j < unit.size()) sign = unit[j] == '/' ? -1 : +1;
         i = j + 1;
         if (j == unit.size()) break;
-        if (i >= unit.size()) { why = "malformed unit '" + unitIn + "'"; return false; }
+        if (i >= unit.size()) { why = "malformed unit '" + oneLine(unitIn) + "'"; return false; }
+    }
+    for (int k = 0; k < 5; ++k)
+        if (std::abs(out.dim.e[k]) > kMaxUnitPower) {
+            why = "unit '" + oneLine(unitIn) + "' has a dimension exponent beyond " + std::to_string(kMaxUnitPower);
+            return false;
+        }
+    // km^9/km^9 style: each factor's scale is finite (|power| <= 9, the largest base 1852^9 ~ 3e29),
+    // and so is the product; the check stays for the general case
+    if (!std::isfinite(out.scale) || !(out.scale > 0)) {
+        why = "unit '" + oneLine(unitIn) + "' does not convert to a finite positive SI scale";
+        return false;
     }
     return true;
+}
+
+double maxMagnitude(const Dim& d) {
+    // per dimension, generous beside any aircraft: 1000 km, 1e9 kg (a supertanker is 6e8), 1e7 s
+    // (116 days), 1e6 rad, 1e5 m/s (Mach 300), 1e4 K; every other dimension 1e12 in SI (a contact
+    // stiffness of 1e12 N/m is a steel block a metre thick)
+    if (d == kLength) return 1e6;
+    if (d == kMass) return 1e9;
+    if (d == kTime) return 1e7;
+    if (d == kAngle) return 1e6;
+    if (d == kVelocity) return 1e5;
+    if (d == kTemperature) return 1e4;
+    return 1e12;
 }
 
 std::string describe(const Dim& d) {

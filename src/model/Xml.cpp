@@ -162,9 +162,14 @@ std::vector<double> Elem::values(const Dim& dim, size_t count) {
     while (ss >> tok) {
         char* end = nullptr;
         const double v = std::strtod(tok.c_str(), &end);
+        if (tok.size() > 60) tok = tok.substr(0, 40) + "...(" + std::to_string(tok.size()) + " characters)"; // for the message
         if (*end != '\0' || !std::isfinite(v)) fail("value '" + tok + "' is not a finite number");
         // the check is on the value in SI: a unit's scale may overflow a finite number
         if (!std::isfinite(v * scale)) fail("value '" + tok + "' is not a finite number in SI units");
+        const double limit = units::maxMagnitude(dim);
+        if (std::fabs(v * scale) > limit)
+            fail("value '" + tok + "' is " + fmtNum(v * scale) + " in SI, beyond the physical range of " + units::describe(dim) +
+                 " (|x| <= " + fmtNum(limit) + ", docs/model-format.md)");
         out.push_back(v * scale);
     }
     if (count != 0 && out.size() != count)

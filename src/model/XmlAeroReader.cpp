@@ -215,10 +215,11 @@ void readAero(Elem& e, RotorAeroDesc& a) {
     if (auto tl = e.child("tip_loss")) {
         const std::string m = tl->choice("model", {"none", "factor", "prandtl"}, std::nullopt);
         a.tipLoss = m == "none" ? TipLossModel::None : m == "factor" ? TipLossModel::Factor : TipLossModel::Prandtl;
-        a.tipLossFactor = tl->quantity("factor", kDimless, a.tipLoss == TipLossModel::Factor ? std::nullopt : std::optional<double>(0.97),
-                                       "B: no lift outboard of B R");
-        if (a.tipLossFactor <= 0 || a.tipLossFactor > 1) tl->fail("factor must be in (0, 1]");
-        if (a.tipLossFactor <= a.rootCutout)
+        // the factor B belongs to model="factor" only (none and prandtl would ignore it: an error)
+        if (a.tipLoss == TipLossModel::Factor)
+            a.tipLossFactor = tl->quantity("factor", kDimless, std::nullopt, "B: no lift outboard of B R");
+        if (a.tipLoss == TipLossModel::Factor && (a.tipLossFactor <= 0 || a.tipLossFactor > 1)) tl->fail("factor must be in (0, 1]");
+        if (a.tipLoss == TipLossModel::Factor && a.tipLossFactor <= a.rootCutout)
             tl->fail("factor B = " + fmtNum(a.tipLossFactor) + " is inside the root cut-out (" + fmtNum(a.rootCutout) +
                      "): no blade element would lift");
         tl->finish();
@@ -408,8 +409,13 @@ AeroBodyDesc readAeroBody(Elem& e) {
     if (auto w = e.child("rotor_wash")) readRotorWash(*w, b.wash);
     if (auto in = e.child("interference")) {
         auto& I = b.interference;
+        int seenLine[2] = {0, 0};
         for (auto& t : in->children("dynamic_pressure_ratio")) {
             const bool beta = t.choice("variable", {"alpha", "beta"}, std::nullopt) == "beta";
+            if (seenLine[beta])
+                t.fail(std::string("a second dynamic_pressure_ratio of variable=\"") + (beta ? "beta" : "alpha") + "\" (the first is on line " +
+                       std::to_string(seenLine[beta]) + ")");
+            seenLine[beta] = t.line();
             (beta ? I.qRatioVsBeta : I.qRatioVsAlpha) = readTable(t, kAngle, kDimless);
             t.finish();
         }

@@ -46,6 +46,7 @@ MassProperties readMass(Elem& e, bool massRequired) {
     }
     m.mass = massEl->values(kMass, 1)[0];
     if (m.mass < 0) massEl->fail("negative mass " + std::to_string(m.mass) + " kg; expected a mass >= 0");
+    if (m.mass > 0 && m.mass < kMinPositiveMass) massEl->fail("mass " + fmtNum(m.mass) + " kg is below 1e-6 kg (1 mg): 0 (massless) or a real mass");
     m.com = e.vec3("com", kLength, Vec3{});
     auto in = e.child("inertia");
     if (in) {
@@ -175,6 +176,7 @@ void readEngines(Elem& d, EngineSystemDesc& es) {
     if (es.accessoryTorque < 0) d.fail("accessory_torque (a load on the drive train) must not be negative");
     if (es.governorKp < 0 || es.governorKi < 0) d.fail("governor_kp and governor_ki must not be negative");
     es.flightIdleWf = d.quantity("flight_idle_fuel", kDimless, 0.3);
+    if (!(es.flightIdleWf > 0 && es.flightIdleWf <= 1)) d.fail("flight_idle_fuel (a share of the fuel flow) must be in (0, 1]");
     const std::string mode = d.choice("engine_mode", {"ground_idle", "flight_idle", "flight"}, std::string("flight"));
     es.mode = mode == "ground_idle"   ? EngineSystemDesc::Mode::GroundIdle
               : mode == "flight_idle" ? EngineSystemDesc::Mode::FlightIdle
@@ -219,16 +221,24 @@ void readEngines(Elem& d, EngineSystemDesc& es) {
 void readGearedDrive(Elem& d, RotorDrive& drive) {
     drive.gearedTo = d.nameAttr("rotor");
     drive.gearRatio = d.quantity("gear_ratio", kDimless, std::nullopt, "this rotor's speed / the driving rotor's");
+    // absent: automatic (the values 0 and -1 say so inside); given: a real shaft
     drive.shaftStiffness = d.quantity("shaft_stiffness", kRotStiffness, 0.0);
     drive.shaftDamping = d.quantity("shaft_damping", kRotDamping, -1.0);
     if (drive.gearRatio <= 0) d.fail("gear_ratio must be positive");
+    if (d.child("shaft_stiffness") && !(drive.shaftStiffness > 0))
+        d.fail("shaft_stiffness must be positive (leave it out for the automatic stiffness)");
+    if (d.child("shaft_damping") && drive.shaftDamping < 0)
+        d.fail("shaft_damping must not be negative (leave it out for the automatic damping)");
 }
 
 // modes torque and governor: torque = base + gain (speed_ref - speed), limited to [0, max]
+// (prescribed and free read nothing: a torque, gain or limit there would do nothing, so it is an
+// unknown element; torque reads only <torque>)
 void readSimpleDrive(Elem& d, RotorDrive& drive) {
+    if (drive.mode == DriveMode::PrescribedSpeed || drive.mode == DriveMode::Free) return;
     drive.torque = d.quantity("torque", kTorque, 0.0);
-    drive.gain = d.quantity("gain", kRotDamping, drive.mode == DriveMode::Governor ? std::nullopt : std::optional<double>(0.0),
-                            "governor gain, N*m*s/rad");
+    if (drive.mode != DriveMode::Governor) return;
+    drive.gain = d.quantity("gain", kRotDamping, std::nullopt, "governor gain, N*m*s/rad");
     drive.maxTorque = d.quantity("max_torque", kTorque, 1e300);
     if (drive.gain < 0) d.fail("gain must not be negative");
     if (!(drive.maxTorque > 0)) d.fail("max_torque must be positive");
@@ -247,6 +257,7 @@ void readDrive(Elem& d, ModelDesc& model, RotorDesc& rotor) {
 }
 
 void readControls(Elem& c, SwashplateControls& ctl) {
+    ctl.sourceLine = c.line();
     ctl.theta0 = c.quantity("theta0", kAngle, 0.0);
     ctl.theta1s = c.quantity("theta1s", kAngle, 0.0);
     ctl.theta1c = c.quantity("theta1c", kAngle, 0.0);
@@ -258,6 +269,8 @@ void readSwashplate(Elem& e, FeatheringMode& mode, double& k, double& c) {
                ? FeatheringMode::Constraint : FeatheringMode::PitchLink;
     k = e.quantity("stiffness", kRotStiffness, 0.0);
     c = e.quantity("damping", kRotDamping, -1.0);
+    if (k < 0) e.fail("stiffness must not be negative (leave it out for the automatic pitch link)");
+    if (e.child("damping") && c < 0) e.fail("damping must not be negative (leave it out for the automatic damping)");
     if (mode == FeatheringMode::Constraint && (k > 0 || c >= 0))
         e.fail("stiffness and damping belong to mode=\"pitch_link\", not to a constraint");
     if (k < 0) e.fail("pitch-link stiffness must be positive");
@@ -364,7 +377,8 @@ void readPart(Elem& e, const std::string& implicitParent, ModelDesc& model) {
     p.kind = kind == "body" ? PartKind::Body : kind == "hub" ? PartKind::Hub
            : kind == "hinge" ? PartKind::Hinge : kind == "feathering" ? PartKind::Feathering : PartKind::Segment;
     if (auto r = e.optAttr("role")) p.role = roleFromString(e, *r);
-    if (auto r = e.optAttr("rotor")) p.rotor = *r;
+    if (e.optAttr("rotor")) p.rotor = e.nameAttr("rotor");
+    if (parentAttr) p.parent = e.nameAttr("parent");
     p.blade = e.intAttr("blade", -1);
     p.segment = e.intAttr("segment", -1);
     p.featheringActive = e.boolAttr("active", true);
@@ -380,6 +394,7 @@ void readPart(Elem& e, const std::string& implicitParent, ModelDesc& model) {
         r.sourceFile = p.sourceFile;
         r.sourceLine = p.sourceLine;
         r.bladeCount = e.intAttr("blades", std::nullopt);
+        if (r.bladeCount < 1 || r.bladeCount > 12) e.fail("attribute 'blades' must be 1..12");
         r.direction = e.choice("direction", {"ccw", "cw"}, std::nullopt) == "ccw" ? 1 : -1;
         r.radius = e.quantity("radius", kLength, std::nullopt);
         r.speed = e.quantity("speed", kAngularRate, std::nullopt, "rated rotor speed");
@@ -579,7 +594,10 @@ void readSimulation(Elem& e, ModelDesc& model) {
             e.fail(ex.what());
         }
     }
-    if (s.dt <= 0) e.fail("dt must be positive");
+    if (s.dt < kMinStep) e.fail("dt (" + xml::fmtNum(s.dt) + " s) must be at least " + xml::fmtNum(kMinStep) + " s");
+    if (s.duration / s.dt > kMaxStepsPerRun)
+        e.fail("duration / dt = " + xml::fmtNum(s.duration / s.dt) + " steps, more than the limit of " + xml::fmtNum(kMaxStepsPerRun) + " per run");
+    if (!(s.gravity >= 0)) e.fail("gravity must not be negative (it acts along ground +z, down; 0 for none)");
     if (s.duration < 0) e.fail("duration must not be negative");
     if (s.duration > 0 && s.dt > s.duration)
         e.fail("dt (" + xml::fmtNum(s.dt) + " s) is longer than the duration (" + xml::fmtNum(s.duration) +
@@ -625,6 +643,7 @@ void readLiftoff(Elem& e, ModelDesc& m) {
         {"attitude_ref_limit", d.attitudeRefLimit}};
     for (const auto& [n, v] : positive)
         if (v <= 0) e.fail(std::string("<") + n + "> must be positive");
+    if (d.pilotInterval < kMinStep) e.fail("<pilot_interval> must be at least the smallest step, 1e-6 s");
     e.finish();
 }
 
@@ -687,6 +706,11 @@ void readFlightControls(Elem& e, ModelDesc& m) {
         f.longitudinal = pl->quantity("longitudinal", kDimless, 0.0);
         f.collective = pl->quantity("collective", kDimless, 0.5);
         f.pedal = pl->quantity("pedal", kDimless, 0.0);
+        const std::pair<const char*, double> stick[] = {{"lateral", f.lateral}, {"longitudinal", f.longitudinal}, {"pedal", f.pedal}};
+        for (const auto& [n, v] : stick)
+            if (!(v >= -1 && v <= 1)) pl->fail(std::string("<") + n + "> = " + fmtNum(v) + " is outside the control's travel [-1, 1]");
+        if (!(f.collective >= 0 && f.collective <= 1))
+            pl->fail("<collective> = " + fmtNum(f.collective) + " is outside the lever's travel [0, 1]");
         pl->finish();
     }
     e.finish();
@@ -706,6 +730,10 @@ void readMassChange(Elem& e, ModelDesc& model) {
 void readPlugin(Elem& e, ModelDesc& model) {
     const std::string file = e.nameAttr("file");
     e.finish();
+#ifdef ROTORSIM_FUZZING
+    (void)model;
+    e.fail("plugin loading is disabled in the fuzz build");
+#endif
     std::string why;
     const std::string path = plugin::findModelPlugin(file, e.ctx().pluginDir, why);
     if (path.empty()) e.fail(why);
@@ -716,6 +744,10 @@ void readPlugin(Elem& e, ModelDesc& model) {
     }
 }
 
+/// Bodies of one model (docs/model-format.md, "Limits"): 12 blades of 100 elastic segments with three
+/// hinges each are 3,600; ten times that is no aircraft.
+constexpr size_t kMaxParts = 40000;
+
 ModelDesc readDocument(tinyxml2::XMLDocument& doc, const Ctx& ctx) {
     const XMLElement* root = doc.RootElement();
     if (!root) throw ModelError(ctx.file, 1, "", "no root element; expected <rotorsim>");
@@ -725,6 +757,10 @@ ModelDesc readDocument(tinyxml2::XMLDocument& doc, const Ctx& ctx) {
     ModelDesc model;
     model.sourceFile = ctx.file;
     model.name = e.nameAttr("name");
+    // the default CSV file is MODELNAME.csv: no path in the name
+    for (char c : model.name)
+        if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.') || model.name.size() > 100 || model.name == "..")
+            e.fail("name '" + model.name + "': a model name has at most 100 letters, digits, '_', '-' or '.' (it names the default CSV file)");
     const int version = e.intAttr("version", 1);
     if (version != 1) e.fail("unsupported format version " + std::to_string(version) + "; this reader knows version 1");
     // extension libraries first: their kinds may appear anywhere in the file
@@ -744,6 +780,9 @@ ModelDesc readDocument(tinyxml2::XMLDocument& doc, const Ctx& ctx) {
         kind->read(c, rc);
     }
     e.finish();
+    if (model.parts.empty()) e.fail("the model has no parts; expected at least a root <part>");
+    if (model.parts.size() > kMaxParts)
+        e.fail("the model has " + std::to_string(model.parts.size()) + " parts (bodies), more than the limit of " + std::to_string(kMaxParts));
     checkModel(model);
     return model;
 }
@@ -788,18 +827,16 @@ using xml::Ctx;
 namespace fs = std::filesystem;
 
 ModelDesc loadModel(const std::string& path) {
-    std::error_code ec;
-    if (fs::is_directory(path, ec)) throw ModelError(path, 0, "", "is a directory, not a model file");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw ModelError(path, 0, "", "cannot open model file");
-    std::stringstream ss;
-    ss << in.rdbuf();
+    const std::string text = readBoundedFile(path, kMaxModelFileBytes, "model file");
     const std::string dir = fs::path(path).parent_path().string();
     Ctx ctx{path, dir, dir.empty() ? "." : dir};
-    return xml::parse(ss.str(), ctx);
+    return xml::parse(text, ctx);
 }
 
 ModelDesc loadModelFromString(const std::string& text, const std::string& sourceName) {
+    if (text.size() > kMaxModelFileBytes)
+        throw ModelError(sourceName, 1, "", "the model text has " + std::to_string(text.size()) + " bytes, more than the limit of " +
+                                                std::to_string(kMaxModelFileBytes));
     // tables relative to the current directory (the caller's), plugins never from it
     Ctx ctx{sourceName, fs::current_path().string(), ""};
     return xml::parse(text, ctx);

@@ -244,6 +244,7 @@ struct RotorDrive {
 /// in the direction of rotation) [rad].
 struct SwashplateControls {
     double theta0 = 0, theta1s = 0, theta1c = 0;
+    int sourceLine = 0; ///< of <controls>, 0 when the rotor has none
 };
 
 /// One airfoil: a table over (alpha, Mach) or the equation form.
@@ -357,6 +358,13 @@ struct BaileyRotorDesc {
 };
 
 enum class IntegratorKind { RK4, RK3, SemiExplicitEuler2, RKMerson };
+
+/// Bounds of every run (docs/model-format.md, "Limits"): a fixed step of at least 1 us (the elastic
+/// rotor's step is 1e-4 s; below 1 us a double's time loses the step after a day of simulated time)
+/// and at most 1e9 steps per run (a one-hour soak at 1e-4 s is 3.6e7 steps): a run's step count is
+/// finite and known before it starts.
+inline constexpr double kMinStep = 1e-6;          ///< [s]
+inline constexpr double kMaxStepsPerRun = 1e9;
 
 struct SimulationSettings {
     double dt = 1e-3;          ///< fixed step [s]

@@ -76,6 +76,10 @@ private:
 };
 
 void LiftoffPilot::checkModel() {
+    // every pilot action advances the simulation by at least one step (a shorter interval takes none)
+    if (m_dt < m_sim.getStepSize())
+        throw ModelError(m_m.sourceFile, m_d.sourceLine, "liftoff",
+                         "pilot_interval (" + std::to_string(m_dt) + " s) is shorter than the step (" + std::to_string(m_sim.getStepSize()) + " s)");
     const FlightControlsDesc& f = m_m.flightControls;
     if (!f.enabled) throw UsageError(m_m.sourceFile + ": the lift-off scenario needs <flight_controls>");
     if (f.kphi <= 0 || f.ktheta <= 0 || f.kpsi <= 0)

@@ -12,11 +12,14 @@ public:
     /// Open \p path and write the header. Throws UsageError if it cannot.
     void open(const std::string& path, const std::vector<std::string>& names);
     bool isOpen() const { return m_out.is_open(); }
+    /// Write a row; UsageError when the file can no longer be written (a full disk, /dev/full).
     void write(const std::vector<double>& row);
-    void flush();
+    /// Flush; UsageError on a write error unless \p quiet (the destructor's flush).
+    void flush(bool quiet = false);
     void close();
 
 private:
+    [[noreturn]] void failed();
     std::ofstream m_out;
     std::string m_path;
 };

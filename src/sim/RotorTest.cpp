@@ -76,6 +76,13 @@ RotorTestResult runBaileyStand(const ModelDesc& model, const BaileyRotorDesc& d,
 } // namespace
 
 RotorTestResult runRotorTest(const ModelDesc& model, const RotorTestOptions& o) {
+    const double numbers[] = {o.collective, o.cyclicSine, o.cyclicCosine, o.rotorSpeed, o.windSpeed, o.shaftAngle, o.height, o.dt, o.tolerance};
+    for (double v : numbers)
+        if (!std::isfinite(v)) throw UsageError("rotor test stand: every option must be finite");
+    if (o.maxRevolutions < 1 || o.maxRevolutions > 100000) throw UsageError("rotor test stand: maxRevolutions must be in 1 .. 100000");
+    // the whole aircraft is assembled once, so the stand accepts exactly the models a run accepts
+    // (a reference of a component the stand leaves out, e.g. an airframe's rotor_wash, is resolved too)
+    { const Simulation whole(model, SimulationOptions{}); }
     const RotorDesc* rotor = nullptr;
     for (const auto& r : model.rotors)
         if ((o.rotor.empty() && r.aero.enabled) || r.name == o.rotor) { rotor = &r; break; }
@@ -146,8 +153,17 @@ RotorTestResult runRotorTest(const ModelDesc& model, const RotorTestOptions& o) 
     SimulationOptions so;
     const double revTime = 2 * kPi / r.speed;
     // a whole number of steps per revolution, at most 2 deg of azimuth each
+    if (o.dt != 0 && !(o.dt >= kMinStep && o.dt <= revTime))
+        throw UsageError("rotor test stand: the step " + std::to_string(o.dt) + " s is outside [1e-6 s, one revolution (" +
+                         std::to_string(revTime) + " s)]");
     const double dtMax = std::min(o.dt > 0 ? o.dt : model.settings.dt, revTime / 180);
-    const int stepsPerRev = static_cast<int>(std::ceil(revTime / dtMax - 1e-9));
+    // the stand's whole run (maxRevolutions of stepsPerRev steps) is bounded before it starts
+    const double stepsNeeded = std::ceil(revTime / dtMax - 1e-9);
+    if (!(dtMax >= kMinStep) || !(stepsNeeded * std::max(o.maxRevolutions, 1) <= kMaxStepsPerRun))
+        throw UsageError("rotor test stand: rotor '" + rotor->name + "' at " + std::to_string(r.speed) + " rad/s needs steps of " +
+                         std::to_string(dtMax) + " s, " + std::to_string(stepsNeeded) +
+                         " per revolution: outside the limits (a step >= 1e-6 s, at most 1e9 steps per run)");
+    const int stepsPerRev = static_cast<int>(stepsNeeded);
     so.dt = revTime / stepsPerRev;
     Simulation sim(stand, so);
     RotorTestResult res, prev;

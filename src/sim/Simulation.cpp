@@ -173,7 +173,7 @@ struct Simulation::Impl : public plugin::StepContext {
     }
 
     [[noreturn]] void diverged(double t, const std::string& extra) {
-        recorder.flush();
+        recorder.flush(true);
         const int bad = findBadState();
         if (bad >= 0) {
             const double v = state().getY()[bad];
@@ -220,7 +220,7 @@ struct Simulation::Impl : public plugin::StepContext {
     Snapshot initial;
 
     const MobilizedBody& root() const {
-        if (asmb.rootPart < 0) throw UsageError("the model's root part is fixed to ground: it has no flight state");
+        if (asmb.rootPart < 0) throw UsageError("the model's root part has no free joint (it is fixed to ground or on a slider): it has no flight state");
         return asmb.matter.getMobilizedBody(asmb.parts[static_cast<size_t>(asmb.rootPart)].mobod);
     }
     void findReferencePoint() {
@@ -393,6 +393,8 @@ Simulation::Simulation(const ModelDesc& model, const SimulationOptions& opts)
     auto& im = *m_impl;
     const auto& set = model.settings;
     im.dt = opts.dt > 0 ? opts.dt : set.dt;
+    if (!(im.dt >= kMinStep) || !std::isfinite(im.dt))
+        throw UsageError("the step " + Impl::xmlNum(im.dt) + " s is below the smallest of " + Impl::xmlNum(kMinStep) + " s");
     im.outputInterval = opts.outputInterval >= 0 ? opts.outputInterval : set.outputInterval;
     const IntegratorKind kind = opts.useModelIntegrator ? set.integrator : opts.integrator;
     StepperNeeds needs;
@@ -413,14 +415,28 @@ Simulation::Simulation(const ModelDesc& model, const SimulationOptions& opts)
 }
 
 Simulation::~Simulation() {
-    if (m_impl) m_impl->recorder.flush();
+    if (m_impl) m_impl->recorder.flush(true);
 }
 Simulation::Simulation(Simulation&&) noexcept = default;
 Simulation& Simulation::operator=(Simulation&&) noexcept = default;
 
 void Simulation::step() { m_impl->doStep(); }
 
+namespace {
+/// A run's step count is bounded before it starts (kMaxStepsPerRun, Model.h).
+void checkStepBudget(double now, double t, double dt, long done) {
+    if (std::isnan(t)) throw UsageError("advanceTo: the time must be finite");
+    if (t < now - 0.5 * dt)
+        throw UsageError("advanceTo(" + std::to_string(t) + " s): the simulation is already at t = " + std::to_string(now) +
+                         " s; it cannot go back (restore a snapshot or reset)");
+    if ((t - now) / dt + static_cast<double>(done) > kMaxStepsPerRun)
+        throw UsageError("advanceTo(" + std::to_string(t) + " s): " + std::to_string((t - now) / dt) + " more steps of " + std::to_string(dt) +
+                         " s, beyond the limit of 1e9 steps per run");
+}
+} // namespace
+
 void Simulation::advanceTo(double t) {
+    checkStepBudget(getTime(), t, m_impl->dt, m_impl->steps);
     while (getTime() + 0.5 * m_impl->dt < t) m_impl->doStep();
 }
 
@@ -428,6 +444,7 @@ StepTiming Simulation::runTimed(double t) {
     using clock = std::chrono::steady_clock;
     std::vector<double> us;
     const double t0 = getTime();
+    checkStepBudget(t0, t, m_impl->dt, m_impl->steps);
     const auto w0 = clock::now();
     while (getTime() + 0.5 * m_impl->dt < t) {
         const auto a = clock::now();
@@ -490,7 +507,9 @@ std::vector<std::string> Simulation::getControlNames() const {
     std::vector<std::string> out;
     const auto& t = m_impl->asmb.props;
     for (int i = 0; i < t.size(); ++i)
-        if (t.at(i).info.access == PropertyAccess::ReadWrite) out.push_back(t.at(i).info.name);
+        // only what setControl accepts: a property another component owns (a rotor's swashplate under
+        // the flight controls) is read-write in the tree but refuses a write
+        if (t.at(i).info.access == PropertyAccess::ReadWrite && t.at(i).ownedBy.empty()) out.push_back(t.at(i).info.name);
     return out;
 }
 

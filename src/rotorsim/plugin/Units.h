@@ -23,6 +23,11 @@ struct Parsed {
 /// Parse a unit string. Returns false (and a reason) if a token is unknown.
 ROTORSIM_API bool parseUnit(const std::string& unit, Parsed& out, std::string& why);
 
+/// The largest magnitude a model-file quantity of dimension \p d may have in SI (docs/model-format.md,
+/// "Physical ranges"): no quantity of an aircraft comes near it, and products of up to three such
+/// values stay finite, so an overflow cannot defeat a later check (an inertia's triangle inequality).
+ROTORSIM_API double maxMagnitude(const Dim& d);
+
 /// Human-readable dimension, e.g. "torque per angle (N*m/rad)".
 ROTORSIM_API std::string describe(const Dim& d);
 
