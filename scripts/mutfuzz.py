@@ -9,8 +9,8 @@ table it reads, or raw bytes) and runs the CLI on it. The contract checked:
   - exit 2 or 3: stderr is exactly one printable bounded line;
   - no Simbody/SimTK exception text on stderr;
   - exit 0 of `run`: stdout and the CSV hold no nan/inf.
-Besides the random mutations, a sweep sets every `value=` of every model to -1, 0, 1e300 and NaN
-(a NaN-scaled unit, since the text 'nan' is rejected by the number parser).
+Besides the random mutations, a sweep sets every `value=` of every model to -1, 0, 1e300, NaN (a
+NaN-scaled unit, since the text 'nan' is rejected by the number parser) and 5e-324.
 
   /usr/bin/python3 scripts/mutfuzz.py build/rotorsim [--runs N] [--seed S] [--sweep] [--timeout S]
 
@@ -199,11 +199,13 @@ def check(cmd, rc, out, err, csv):
     if rc == 0:
         if errlines:
             return "exit 0 with stderr"
-        if re.search(r"\bnan\b|\binf\b", out, re.I):
+        # the numbers printed (names such as a contact called "inf" are not numbers)
+        if cmd in ("run", "rotor") and re.search(r"(?<![A-Za-z_/])-?(nan|inf)(?![A-Za-z_/])|null", out.split(";")[0], re.I):
             return "exit 0 with nan/inf on stdout"
         if cmd == "run" and os.path.exists(csv):
             with open(csv, errors="replace") as f:
-                if re.search(r"\bnan\b|\binf\b", f.read(), re.I):
+                f.readline()  # the header: names
+                if re.search(r"(^|,)-?(nan|inf)(,|$)", f.read(), re.I | re.M):
                     return "exit 0 with nan/inf in the CSV"
         return ""
     if len(errlines) != 1 or not err.endswith("\n"):
@@ -261,12 +263,15 @@ def one(exe, d, base, text, note, cmd, timeout, stats, breaks, keep):
                 shutil.copy(os.path.join(d, "mut_table.csv"), os.path.join(keep, "break%03d_mut_table.csv" % n))
 
 
+SWEEP_VALUES = ("-1", "0", "1e300", "nan", "5e-324")
+
+
 def sweep_cases(text):
-    """Every value= set to -1, 0, 1e300 and a NaN-scaled number."""
+    """Every value= set to -1, 0, 1e300, a NaN-scaled number and the smallest denormal."""
     for m in re.finditer(r'value="([^"]*)"', text):
         n = len(m.group(1).replace(",", " ").split()) or 1
         line = text.count("\n", 0, m.start()) + 1
-        for v in ("-1", "0", "1e300", "nan"):
+        for v in SWEEP_VALUES:
             new = " ".join([v if v != "nan" else "1"] * n)
             t = text[:m.start(1)] + new + text[m.end(1):]
             if v == "nan":   # 1 km^400/km^400 = inf * 0: the unit's scale is NaN

@@ -100,9 +100,18 @@ TEST(BaileyRotor, InflowIsMomentumTheorysInEveryFlowState) {
                 rotorsim::aero::BaileyInputs in;
                 in.omega = 124.62; in.theta0 = th * kDeg; in.mu = mu; in.lambdaClimb = lc;
                 const auto r = rotorsim::aero::solveBailey(p, in);
+                // the solver's own residual (a convergence check of its iteration, not an outside oracle)
                 const double glauert = 2 * r.lambdaInduced * std::hypot(mu, r.lambda) - r.CT;
                 worstGlauert = std::max(worstGlauert, std::abs(glauert));
                 EXPECT_NEAR(glauert, 0, 1e-12) << "theta " << th << " mu " << mu << " lambda_c " << lc;
+                // the outside oracle: in axial climb and hover, momentum theory's closed form for the
+                // thrust the solver found, lambda_i = -lc/2 + sqrt(lc^2/4 + CT/2) [Johnson, Helicopter
+                // Theory, 4.1] (for CT > 0; the mirrored problem for CT < 0)
+                if (mu == 0 && r.CT * lc >= 0) {
+                    const double s = r.CT < 0 ? -1.0 : 1.0, l = s * lc, ct = s * r.CT;
+                    EXPECT_NEAR(s * r.lambdaInduced, -l / 2 + std::sqrt(l * l / 4 + ct / 2), 1e-9)
+                        << "theta " << th << " lambda_c " << lc;
+                }
                 ++n;
                 const double li = rotorsim::aero::solveMomentumInflow(r.CT, mu, lc);
                 if (std::abs(r.lambdaInduced - li) > 1e-8) {
@@ -187,8 +196,10 @@ TEST(BaileyRotor, SameRotorAsBladesOnHingesGivesTheSameLoads) {
             EXPECT_NEAR(b0 / b.beta0, 1, kTwoWaysCone);
             EXPECT_NEAR(b1c, b.beta1c, std::max(kTwoWaysFlap * std::abs(b.beta1c), 0.1 * kDeg));
             EXPECT_NEAR(b1s, b.beta1s, std::max(kTwoWaysFlap * std::abs(b.beta1s), 0.1 * kDeg));
-            // the same analytic rotor on the test stand (closed forms, no time integration) is the
-            // rotor in the simulation: the stand's axes and inputs are the simulation's. Tolerance
+            // Consistency, not physics (both sides evaluate solveBailey): the same analytic rotor on the
+            // test stand (closed forms, no time integration) is the rotor in the simulation, i.e. the
+            // stand's axes and inputs are the simulation's. The physics is the comparison above with the
+            // blades as bodies. Tolerance
             // 1e-5 relative, 1e-7 rad: the simulation's driving hub holds its speed to ~1e-6
             rotorsim::RotorTestOptions os = o;
             os.rotor = "t";
@@ -243,7 +254,13 @@ std::string pitchingRig(double rate, const char* axis, const char* dir) {
 }
 
 TEST(BaileyRotor, HubRatesFlapTheRotorAsBladesOnHingesDo) {
-    constexpr double kClosedFormTol = 1e-6; // rad: the analytic rotor's own equations
+    // The closed form is the textbook quasi-steady flapping response to hub pitch and roll rates
+    // (beta1c = p + 16 q / (gamma B^4), beta1s = q - 16 p / (gamma B^4); e.g. Padfield, Helicopter
+    // Flight Dynamics, 2nd ed. 2007, ch. 3), written here from the publication; the analytic rotor
+    // implements the same expressions, hence the tight tolerance (round-off of its harmonic solve):
+    // it checks the transcription and the axes. The physics is checked by the blades on hinges (the
+    // multibody rotor, a different computation) within kTwoWaysFlap.
+    constexpr double kClosedFormTol = 1e-6; // rad
     struct Case {
         double rate;
         const char *axis, *dir;

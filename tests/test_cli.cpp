@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -131,7 +132,17 @@ TEST(Cli, FigureOfMeritWhereDefined) {
     const std::string ct = rt::sourcePath("models/caradonna_tung.xml");
     const auto up = rt::runCommand(cli() + " rotor " + ct + " --collective-deg 8 --json");
     ASSERT_EQ(up.exitCode, 0) << up.out;
-    EXPECT_NE(up.out.find("\"figure_of_merit\":0."), std::string::npos) << up.out;
+    const auto number = [](const std::string& out, const std::string& key) {
+        const size_t i = out.find("\"" + key + "\":");
+        return i == std::string::npos ? std::nan("") : std::stod(out.substr(i + key.size() + 3));
+    };
+    // the definition, computed here from the printed CT and CP (the same quantity two ways)...
+    const double CT = number(up.out, "ct"), CP = number(up.out, "cp"), FM = number(up.out, "figure_of_merit");
+    EXPECT_NEAR(FM, std::pow(CT, 1.5) / (std::sqrt(2.0) * CP), 1e-9) << up.out;
+    // ...and within what rotors reach in hover: 0.6 to 0.8 [Leishman, Principles of Helicopter
+    // Aerodynamics, 2nd ed. 2006, 2.8 (figure of merit)]; below 1 by momentum theory
+    EXPECT_GT(FM, 0.6) << up.out;
+    EXPECT_LT(FM, 0.8) << up.out;
     auto r = rt::runCommand(cli() + " rotor " + ct + " --collective-deg 8 --speed-ms 20");
     EXPECT_NE(r.out.find("(a hover measure)"), std::string::npos) << r.out;
     const auto fm = [](const std::string& out) {

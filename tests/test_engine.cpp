@@ -79,6 +79,13 @@ TEST(Engine, CollectiveStepRecoveryMatchesLinearisedGovernor) {
     ro.rotorSpeed = W * 0.99;
     const double qLo = rotorsim::runRotorTest(m, ro).torque;
     const double dQdW = (qHi - qLo) / (0.02 * W);
+    // Provenance of the derivatives below: the engine's static torque, fuel and gas-generator
+    // equations [NLR, Real-time helicopter simulation using the blade element method, 4.2.7] as the
+    // model implements them (Qs = Qr p^2 (2 - wt / wr) with p = (Ng - 0.5) / 0.5, the loss Qr c
+    // (wt / wr)^2, time constants over Ng), linearised by hand. They are the same equations as the
+    // code's, so this test does not check those equations: it checks the closed loop the simulation
+    // integrates (engine states, freewheel, gearing, governor, and the rotor's load slope measured
+    // on the test stand) against the linear analysis of that loop, two different computations.
     const double ngc = std::max(ng, 0.2);
     const double T2 = en.torqueLag / ngc, T1 = en.torqueLead / ngc, tg = en.ggTimeConstant / ngc;
     const double p = std::max(0.0, ng - 0.5) / 0.5;

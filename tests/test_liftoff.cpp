@@ -46,7 +46,21 @@ void checkLiftoff(const std::string& file) {
     EXPECT_LE(r.maxThetaDev, 2 * kDeg);
     EXPECT_LE(r.maxPsiDev, 2 * kDeg);
     EXPECT_LE(std::abs(r.meanPsi - r.psiRef) + r.maxPsiDev, 2 * kDeg); // and of the held heading
-    EXPECT_NEAR(r.powerRatio, 1.0, 0.15);      // issue: within 15 % of ideal/0.7 + tail
+    // the power check recomputed here from momentum theory, not from the scenario's own figure:
+    // ideal hover power T^1.5 / sqrt(2 rho A) [Leishman, Principles of Helicopter Aerodynamics, 2nd
+    // ed. 2006, eq. 2.17], rho the ISA density at the model's altitude and temperature offset
+    // (troposphere: T = 288.15 K - 0.0065 K/m h + dT, p = 101325 Pa (1 - 0.0065 h / 288.15)^5.2559,
+    // rho = p / (287.053 T)), A the main rotor's disc from its radius in the model file, over the
+    // figure of merit 0.7 (the low end of 0.7-0.8 for full-scale rotors, Leishman 2.8)
+    const double h = model.atmosphere.altitude + r.heightRef;
+    const double isaT = 288.15 - 0.0065 * h, rho = 101325 * std::pow(1 - 0.0065 * h / 288.15, 5.2559) / (287.053 * (isaT + model.atmosphere.temperatureOffset));
+    double radius = 0;
+    for (const auto& rot : model.rotors)
+        if (rot.name == model.flightControls.rotor) radius = rot.radius;
+    ASSERT_GT(radius, 0);
+    const double ideal = std::pow(r.mainThrust, 1.5) / std::sqrt(2 * rho * 3.14159265358979323846 * radius * radius);
+    EXPECT_NEAR(r.mainIdealPower / ideal, 1.0, 0.01) << "the scenario's ideal power is momentum theory's";
+    EXPECT_NEAR((r.mainPower + r.tailPower) / (ideal / 0.7 + r.tailPower), 1.0, 0.15); // issue: within 15 % of ideal/0.7 + tail
     EXPECT_NEAR(r.mainThrust / r.weight, 1.0, 0.05);
     EXPECT_LT(r.maxGroundSpeed, 2.0);          // a hover, not a departure (our criterion)
     // the CSV carries the plotted channels, to the end of the hover

@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <regex>
 
@@ -36,7 +38,19 @@ TEST_P(ShippedModel, AssemblesAndRuns) {
         static const std::regex lower(R"re([a-z0-9_]+(\[[0-9]+\])?(/[a-z0-9_]+(\[[0-9]+\])?)*)re");
         EXPECT_TRUE(std::regex_match(stem, lower)) << n << ": path segments are lower case, indices in brackets";
     }
-    // (the complete aircraft starts on the ground: no free fall)
+    // against the model file: a rotor that starts at its rated <speed> is held there by its drive
+    // (within 1 % after 0.5 s: a governed or prescribed rotor), and an aircraft that starts on its
+    // gear is carried by it (it sinks at under 0.2 m/s where free fall would reach g t = 4.9 m/s)
+    for (const auto& r : model.rotors) {
+        const std::string omega = "rotor/" + r.name + "/omega_rad_s";
+        if (!sim.hasProperty(omega)) continue;
+        bool startsAtRated = false;
+        for (const auto& p : model.parts)
+            if (p.name == r.hubPart) startsAtRated = std::fabs(p.joint.initialRate - r.speed) < 1e-9 * r.speed;
+        if (startsAtRated) EXPECT_NEAR(sim.getProperty(omega) / r.speed, 1, 0.01) << GetParam() << " " << r.name;
+    }
+    if (!model.parts[0].contacts.empty() && model.settings.gravity > 0)
+        EXPECT_LT(std::fabs(sim.getProperty("fuselage/vd_m_s")), 0.2) << GetParam() << ": not carried by its gear";
     // free fall under gravity with nothing else acting on the aircraft as a whole
     bool aero = false;
     for (const auto& r : model.rotors) aero = aero || r.aero.enabled;
@@ -110,8 +124,24 @@ TEST(MassChange, ScheduledFromModelFileChangesDynamics) {
     rotorsim::Simulation sim(m);
     sim.advanceTo(0.19);
     EXPECT_LT(std::fabs(sim.getChannel("ve_m_s")), 1e-12); // balanced: round-off only
-    sim.advanceTo(1.0);
-    EXPECT_GT(std::fabs(sim.getChannel("ve_m_s")) + std::fabs(sim.getChannel("vn_m_s")), 1e-4);
+    // Closed form: with no external force, the 2 kg removed at radius r takes its momentum
+    // dm Omega r away, and the rotor is out of balance by dm r: the aircraft's centre of mass drifts
+    // at dm Omega r / M and the hub whirls about it at the same speed, so the fuselage's horizontal
+    // speed is of order U = dm Omega r / M (between 0 and 2 U plus the fuselage's own rocking).
+    // r: the blade part's mass centre from the shaft; M: the aircraft's mass, both from the model.
+    const auto* b1 = m.findPart("main_b1_pitch");
+    double M = 0;
+    for (const auto& p : m.parts) M += p.mass.mass;
+    const double r = 0.38 + b1->mass.com.x; // the pitch part hangs at the hinge offset e = 0.38 m
+    const double U = 2.0 * m.rotors[0].speed * r / M;
+    double vmax = 0;
+    while (sim.getTime() < 1.0) {
+        sim.step();
+        vmax = std::max(vmax, std::hypot(sim.getChannel("ve_m_s"), sim.getChannel("vn_m_s")));
+    }
+    std::printf("[ measured ] imbalance 2 kg at r %.2f m: max horizontal speed %.4f m/s vs dm Omega r / M = %.4f m/s\n", r, vmax, U);
+    EXPECT_GT(vmax, 0.3 * U);
+    EXPECT_LT(vmax, 3.0 * U);
     EXPECT_NEAR(sim.getMassProperties("main_b1_pitch").mass, c.mass.mass, 1e-12);
 }
 

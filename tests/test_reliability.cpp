@@ -105,7 +105,8 @@ TEST(Reliability, NumbersAreCheckedAfterTheirUnit) {
 TEST(Reliability, NonPhysicalMassAndGravityAreModelErrors) {
     for (const Case& c : {
              Case{"bo105.xml", kDt, std::string(kDt) + R"(<gravity value="-9.81"/>)", "", 1, "gravity must not be negative", -1},
-             Case{"bo105.xml", R"(<mass value="1959.2" unit="kg"/>)", R"(<mass value="5e-324" unit="kg"/>)", "", 1, "below 1e-6 kg"},
+             Case{"bo105.xml", R"(<mass value="1959.2" unit="kg"/>)", R"(<mass value="5e-324" unit="kg"/>)", "", 1, "nonzero value below 1e-30"},
+             Case{"bo105.xml", R"(<mass value="1959.2" unit="kg"/>)", R"(<mass value="1e-9" unit="kg"/>)", "", 1, "below 1e-6 kg"},
              Case{"bo105.xml", R"(<inertia value="842 4381 4097 0 -628 0" unit="kg*m^2"/>)", R"(<inertia value="1e300 1e300 1e300 1e300 1e300 1e300" unit="kg*m^2"/>)", "", 1, "beyond the physical range"},
              Case{"bo105.xml", R"(<com value="0.0098 0 0.1817" unit="m"/>)", R"(<com value="1e300 0 0" unit="m"/>)", "", 1, "beyond the physical range"},
          })
@@ -116,13 +117,20 @@ TEST(Reliability, NonPhysicalMassAndGravityAreModelErrors) {
 TEST(Reliability, StepsAreBoundedBeforeARunStarts) {
     const std::string out = "--out /dev/null";
     for (const Case& c : {
-             Case{"bo105.xml", kDt, R"(<dt value="5e-324" unit="s"/>)", out, 1, "must be at least 1e-06 s", -1},
+             Case{"bo105.xml", kDt, R"(<dt value="5e-324" unit="s"/>)", out, 1, "nonzero value below 1e-30"},
+             Case{"bo105.xml", kDt, R"(<dt value="1e-9" unit="s"/>)", out, 1, "must be at least 1e-06 s", -1},
+             // a denormal width of the tip element (found by scripts/mutfuzz.py: NaN inertia in Simbody)
+             Case{"uh60a.xml", R"(<tip_width value="0.05"/>)", R"(<tip_width value="1e-20"/>)", out, 1, "0.001 <= tip_width", 0},
              Case{"bo105.xml", R"(<duration value="20" unit="s"/>)", R"(<duration value="2e6" unit="s"/>)", out, 1, "more than the limit of 1e+09 per run", -2},
              Case{"bo105.xml", kDt, kDt, "--dt 1e-300 --out /dev/null", 2, "below the smallest of 1e-06 s"},
              Case{"bo105.xml", kDt, kDt, "--duration 1e308 --out /dev/null", 2, "beyond the limit of 1e9 steps per run"},
-             Case{"bo105.xml", R"(<hover_height value="15" unit="m"/>)", R"(<hover_height value="15" unit="m"/><pilot_interval value="1e-300" unit="s"/>)", out, 1, "pilot_interval", -3},
+             Case{"bo105.xml", R"(<hover_height value="15" unit="m"/>)", R"(<hover_height value="15" unit="m"/><pilot_interval value="1e-9" unit="s"/>)", out, 1, "pilot_interval", -3},
          })
         expectContract(c, runMutated(c));
+    // a pilot interval shorter than the step would advance no step at all: refused when the scenario starts
+    const Case pilot{"bo105.xml", R"(<hover_height value="15" unit="m"/>)", R"(<hover_height value="15" unit="m"/><pilot_interval value="1e-4" unit="s"/>)",
+                     "--out /dev/null", 1, "is shorter than the step", -3};
+    expectContract(pilot, runMutated(pilot, "liftoff"));
     const Case warm{"bo105.xml", kDt, kDt, "--warmup 1e308 --duration 0.01", 2, "beyond the limit of 1e9 steps per run"};
     expectContract(warm, runMutated(warm, "bench"));
     const Case rpmLow{"caradonna_tung.xml", "<", "<", "--collective-deg 8 --rpm 1e-300 --json", 2, "outside the limits"};

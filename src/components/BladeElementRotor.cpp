@@ -395,7 +395,7 @@ plugin::ComponentKind bladeElementRotorKind() {
         {"root_cutout", "", "0", "[0, 1)", "r/R where the aerodynamic blade starts"},
         {"stations/@count", "", "10 (without stations)", "1..200 (equal_annulus: >= 2)", "blade elements per blade"},
         {"stations/@distribution", "", "uniform", "uniform, equal_annulus", "uniform widths, or equal annulus areas with a separately sized tip element"},
-        {"stations/tip_width", "", "0.05", "0 < tip_width < 1 - root_cutout (equal_annulus)", "r/R width of the tip element (equal_annulus only)"},
+        {"stations/tip_width", "", "0.05", "0.001 <= tip_width < 1 - root_cutout (equal_annulus)", "r/R width of the tip element (equal_annulus only)"},
         {"tip_loss/@model", "", "none (without tip_loss)", "none, factor, prandtl", "no tip loss, B R cut-off, or Prandtl's F"},
         {"tip_loss/factor", "", "required for model=\"factor\" (an error for none and prandtl)", "(0, 1], > root_cutout", "B: no lift outboard of B R"},
         {"inflow/@model", "", "uniform", "a registered inflow kind (see the inflow models)", "the inflow model; its own attributes are in its section below"},

@@ -166,6 +166,10 @@ std::vector<double> Elem::values(const Dim& dim, size_t count) {
         if (*end != '\0' || !std::isfinite(v)) fail("value '" + tok + "' is not a finite number");
         // the check is on the value in SI: a unit's scale may overflow a finite number
         if (!std::isfinite(v * scale)) fail("value '" + tok + "' is not a finite number in SI units");
+        // a nonzero magnitude below 1e-30 in SI (5e-324, 1e-300) is no physical quantity: in a
+        // division or a product it becomes inf or NaN (docs/model-format.md, "Physical ranges")
+        if (v != 0 && std::fabs(v * scale) < 1e-30)
+            fail("value '" + tok + "' is " + fmtNum(v * scale) + " in SI: a nonzero value below 1e-30 is no physical quantity (0 or a real value)");
         const double limit = units::maxMagnitude(dim);
         if (std::fabs(v * scale) > limit)
             fail("value '" + tok + "' is " + fmtNum(v * scale) + " in SI, beyond the physical range of " + units::describe(dim) +

@@ -208,8 +208,8 @@ void readAero(Elem& e, RotorAeroDesc& a) {
                              ? StationDistribution::Uniform : StationDistribution::EqualAnnulus;
         a.tipWidth = st->quantity("tip_width", kDimless, 0.05);
         if (a.distribution == StationDistribution::EqualAnnulus &&
-            (a.tipWidth <= 0 || a.tipWidth >= 1 - a.rootCutout || a.stations < 2))
-            st->fail("equal_annulus needs count >= 2 and 0 < tip_width < 1 - root_cutout (fractions of R)");
+            (a.tipWidth < 1e-3 || a.tipWidth >= 1 - a.rootCutout || a.stations < 2))
+            st->fail("equal_annulus needs count >= 2 and 0.001 <= tip_width < 1 - root_cutout (fractions of R)");
         st->finish();
     }
     if (auto tl = e.child("tip_loss")) {

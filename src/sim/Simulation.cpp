@@ -197,8 +197,11 @@ struct Simulation::Impl : public plugin::StepContext {
         const double t = state().getTime();
         try {
             stepper->step(dt);
-        } catch (const std::exception& e) {
-            diverged(t + dt, std::string(" (") + e.what() + ")");
+        } catch (const UsageError&) {
+            throw; // a component's write error (the recorder), not a divergence
+        } catch (const std::exception&) {
+            // the multibody library's multi-line text is no message for a user (docs/reliability.md)
+            diverged(t + dt, " (the multibody solver stopped on a non-finite value)");
         }
         ++steps;
         if (findBadState() >= 0) diverged(state().getTime(), "");
