@@ -80,6 +80,9 @@ TEST(PowerBalance, WarnsWhenHubCouplingsOutrunTheStep) {
 TEST(PowerBalance, ShaftTorqueBreakdownCoversDrive) {
     rotorsim::ModelDesc m = rotorsim::loadModel(rt::sourcePath("models/teeter2.xml"));
     rotorsim::Simulation sim(m, rotorsim::SimulationOptions{});
+    // a base torque, so the governor drives (the rotor starts a little over its reference speed,
+    // where the governor alone would give 0)
+    sim.setProperty("rotor/" + m.rotors.front().name + "/drive/torque_N_m", 5000);
     sim.advanceTo(0.5);
     const auto q = sim.calcShaftTorqueByForce(m.rotors.front().name);
     EXPECT_EQ(q.size(), sim.calcPowerByForce().size());

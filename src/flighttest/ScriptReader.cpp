@@ -9,6 +9,7 @@
 
 #include <tinyxml2.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -142,7 +143,7 @@ std::string elementNear(const std::string& text, int line) {
 ScriptDesc parse(const std::string& text, const xml::Ctx& ctx) {
     tinyxml2::XMLDocument doc;
     if (doc.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS) {
-        const int line = doc.ErrorLineNum();
+        const int line = std::max(1, doc.ErrorLineNum()); // an empty document: tinyxml2 says line 0
         throw ModelError(ctx.file, line, elementNear(text, line), std::string("XML syntax error: ") + doc.ErrorName());
     }
     if (!doc.RootElement()) throw ModelError(ctx.file, 1, "", "no root element; expected <script>");

@@ -53,7 +53,18 @@ const std::map<std::string, Base>& baseUnits() {
 
 } // namespace
 
+namespace {
+bool parseUnitText(const std::string& unitIn, Parsed& out, std::string& why);
+}
+
 bool parseUnit(const std::string& unitIn, Parsed& out, std::string& why) {
+    if (parseUnitText(unitIn, out, why)) return true;
+    why = oneLine(why); // the unit's text is echoed: one printable line whatever it holds
+    return false;
+}
+
+namespace {
+bool parseUnitText(const std::string& unitIn, Parsed& out, std::string& why) {
     out = Parsed{};
     std::string unit;
     for (char c : unitIn)
@@ -112,6 +123,7 @@ bool parseUnit(const std::string& unitIn, Parsed& out, std::string& why) {
     }
     return true;
 }
+} // namespace
 
 double maxMagnitude(const Dim& d) {
     // per dimension, generous beside any aircraft: 1000 km, 1e9 kg (a supertanker is 6e8), 1e7 s

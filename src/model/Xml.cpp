@@ -162,8 +162,9 @@ std::vector<double> Elem::values(const Dim& dim, size_t count) {
     while (ss >> tok) {
         char* end = nullptr;
         const double v = std::strtod(tok.c_str(), &end);
+        const bool whole = *end == '\0'; // before tok is shortened (end points into it)
         if (tok.size() > 60) tok = tok.substr(0, 40) + "...(" + std::to_string(tok.size()) + " characters)"; // for the message
-        if (*end != '\0' || !std::isfinite(v)) fail("value '" + tok + "' is not a finite number");
+        if (!whole || !std::isfinite(v)) fail("value '" + tok + "' is not a finite number");
         // the check is on the value in SI: a unit's scale may overflow a finite number
         if (!std::isfinite(v * scale)) fail("value '" + tok + "' is not a finite number in SI units");
         // a nonzero magnitude below 1e-30 in SI (5e-324, 1e-300) is no physical quantity: in a

@@ -807,7 +807,7 @@ std::string elementNear(const std::string& text, int line) {
 ModelDesc parse(const std::string& text, const Ctx& ctx) {
     tinyxml2::XMLDocument doc;
     if (doc.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS) {
-        const int line = doc.ErrorLineNum();
+        const int line = std::max(1, doc.ErrorLineNum()); // an empty document: tinyxml2 says line 0
         std::string what;
         switch (doc.ErrorID()) {
         case tinyxml2::XML_ERROR_PARSING_ELEMENT: what = "an element is not closed or is malformed"; break;
