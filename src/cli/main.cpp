@@ -436,8 +436,6 @@ void checkNumbers(CLI::App* sc, const Common& o) {
     check("--duration", o.duration, o.duration > 0, "a positive time [s]");
     check("--output-interval", o.outInterval, o.outInterval >= 0, "0 (every step) or a positive interval [s]");
     check("--warmup", o.warmup, o.warmup >= 0, "a time >= 0 [s]");
-    if (sc->get_option_no_throw("--out") && sc->count("--out") && o.out.empty())
-        throw UsageError("--out needs a file name (it is empty)");
 }
 
 } // namespace
@@ -498,6 +496,8 @@ int main(int argc, char** argv) {
     try {
         CLI::App* sc = app.get_subcommands().front();
         checkNumbers(sc, o);
+        // run and liftoff write o.out (fly and freqresp have an output directory of their own)
+        if ((sc == run || sc == liftoff) && sc->count("--out") && o.out.empty()) throw UsageError("--out needs a file name (it is empty)");
         if (run->parsed()) return cmdRun(o);
         if (bench->parsed()) return cmdBench(o);
         if (liftoff->parsed()) return cmdLiftoff(o);

@@ -120,7 +120,7 @@ plugin::ComponentKind kind(const char* mode, void (*rd)(xml::Elem&, plugin::Read
 plugin::ComponentKind prescribedDriveKind() {
     plugin::ComponentKind k = kind("prescribed", read<DriveMode::PrescribedSpeed>, "the hub turns at the rotor's rated speed exactly", true);
     k.snippet = R"(<drive mode="prescribed"/>)";
-    k.settings = {}; // no settings: a <torque>, <gain> or <max_torque> here is an error (it would do nothing)
+    k.settings = {{"@mode", "", "required", "prescribed", "this mode takes no other setting: a <torque>, <gain> or <max_torque> would do nothing, so it is an error"}};
     return k;
 }
 plugin::ComponentKind torqueDriveKind() {
@@ -149,7 +149,7 @@ plugin::ComponentKind governorDriveKind() {
 plugin::ComponentKind freeDriveKind() {
     plugin::ComponentKind k = kind("free", read<DriveMode::Free>, "no drive torque: the rotor coasts", false);
     k.snippet = R"(<drive mode="free"/>)";
-    k.settings = {}; // no settings: a <torque>, <gain> or <max_torque> here is an error (it would do nothing)
+    k.settings = {{"@mode", "", "required", "free", "this mode takes no other setting: a <torque>, <gain> or <max_torque> would do nothing, so it is an error"}};
     return k;
 }
 
