@@ -192,6 +192,8 @@ TEST(Reliability, MessagesArePrintableBoundedLines) {
              Case{"bo105.xml", kDt, "<dt value=\"0.001\" unit=\"s&#10;rad\"/>", "", 1, "unknown unit"},
              Case{"bo105.xml", kDt, "<dt value=\"0.001\" unit=\"s\x01\"/>", "", 1, "unknown unit"},
              Case{"bo105.xml", kDt, "<dt value=\"" + std::string(1000000, '7') + "x\" unit=\"s\"/>", "", 1, "is not a finite number"},
+             // a hexadecimal number (strtod reads 0x10 as 16; found by scripts/mutfuzz.py)
+             Case{"heave_rotor.xml", R"(<radius value="4.91" unit="m"/>)", R"(<radius value="0x10" unit="m"/>)", "", 1, "is not a finite number"},
          })
         expectContract(c, runMutated(c));
     const Case noParts{"fuselage_only.xml", "<part", "<notapart", "", 1, "unknown element"};

@@ -323,6 +323,7 @@ int cmdRotor(const Common& o, const StandArgs& a) {
                             {"figure_of_merit", r.figureOfMerit}, {"thrust_N", r.thrust}, {"torque_N_m", r.torque},
                             {"power_W", r.power}};
         std::cout << j.dump() << "\n";
+        if (!r.converged) std::cerr << "rotorsim: rotor test stand: not periodic after " << r.revolutions << " revolutions\n";
         return r.converged ? 0 : 3;
     }
     if (r.closedForm) std::printf("rotor test stand, %s: analytic rotor, closed-form revolution averages\n", desc.name.c_str());
@@ -334,6 +335,7 @@ int cmdRotor(const Common& o, const StandArgs& a) {
     if (std::isnan(r.figureOfMerit)) std::printf("FM n/a (needs thrust and absorbed power)\n");
     else std::printf("FM %.4f%s\n", r.figureOfMerit, t.windSpeed != 0 ? " (a hover measure)" : "");
     std::printf("thrust %.1f N  torque %.1f N m  power %.1f W\n", r.thrust, r.torque, r.power);
+    if (!r.converged) std::cerr << "rotorsim: rotor test stand: not periodic after " << r.revolutions << " revolutions\n";
     return r.converged ? 0 : 3;
 }
 

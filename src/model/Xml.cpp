@@ -162,7 +162,8 @@ std::vector<double> Elem::values(const Dim& dim, size_t count) {
     while (ss >> tok) {
         char* end = nullptr;
         const double v = std::strtod(tok.c_str(), &end);
-        const bool whole = *end == '\0'; // before tok is shortened (end points into it)
+        // a decimal number only (strtod would also take 0x10, infinity, nan(...))
+        const bool whole = *end == '\0' && tok.find_first_not_of("0123456789+-.eE") == std::string::npos; // before tok is shortened
         if (tok.size() > 60) tok = tok.substr(0, 40) + "...(" + std::to_string(tok.size()) + " characters)"; // for the message
         if (!whole || !std::isfinite(v)) fail("value '" + tok + "' is not a finite number");
         // the check is on the value in SI: a unit's scale may overflow a finite number
