@@ -15,6 +15,8 @@ int Simulation::advance(double hostDt) {
     auto& im = *m_impl;
     if (!std::isfinite(hostDt) || hostDt <= 0) throw UsageError("advance: the host frame must be a finite time > 0 s");
     if (im.hostSteps != im.steps) im.hostClock = getTime();
+    if ((im.hostClock + hostDt - getTime()) / im.dt + static_cast<double>(im.steps) > kMaxStepsPerRun)
+        throw UsageError("advance: a frame of " + std::to_string(hostDt) + " s is beyond the limit of 1e9 steps per run");
     im.hostClock += hostDt;
     const long before = im.steps;
     while (getTime() + 0.5 * im.dt < im.hostClock) im.doStep();
