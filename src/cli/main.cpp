@@ -450,6 +450,32 @@ void checkNumbers(CLI::App* sc, const Common& o) {
 
 } // namespace
 
+/// Run a subcommand: rotorsim's errors become one line on stderr and their exit code (README).
+template <class F>
+int withExitCodes(F&& f) {
+    try {
+        return f();
+    } catch (const rotorsim::ModelError& e) {
+        std::cerr << "rotorsim: error: " << e.what() << "\n";
+        return 1;
+    } catch (const rotorsim::UsageError& e) {
+        std::cerr << "rotorsim: error: " << e.what() << "\n";
+        return 2;
+    } catch (const rotorsim::DivergenceError& e) {
+        std::cerr << "rotorsim: " << e.what() << "\n";
+        return 3;
+    } catch (const std::bad_alloc&) {
+        std::cerr << "rotorsim: error: out of memory\n";
+        return 2;
+    } catch (const std::exception&) {
+        // not one of rotorsim's errors: a check is missing before the multibody library (whose
+        // multi-line text is no message for a user); one line, never the library's text
+        std::cerr << "rotorsim: error: internal error: the model or request reached the solver unchecked (please report it with the "
+                     "model file)\n";
+        return 2;
+    }
+}
+
 int main(int argc, char** argv) {
     // the adapters' model-file elements (<shared_memory>, <console>, <flightgear>) for every subcommand
     rotorsim::cli::registerAdapters();
@@ -511,7 +537,7 @@ int main(int argc, char** argv) {
         const int rc = app.exit(e);
         return rc == 0 ? 0 : 2;
     }
-    try {
+    return withExitCodes([&] {
         CLI::App* sc = app.get_subcommands().front();
         checkNumbers(sc, o);
         // run and liftoff write o.out (fly and freqresp have an output directory of their own)
@@ -531,24 +557,5 @@ int main(int argc, char** argv) {
         if (batchPlot->parsed()) return cli::cmdBatchPlot(batchArgs);
         checkStandNumbers(rotor, stand);
         return cmdRotor(o, stand);
-    } catch (const rotorsim::ModelError& e) {
-        std::cerr << "rotorsim: error: " << e.what() << "\n";
-        return 1;
-    } catch (const rotorsim::UsageError& e) {
-        std::cerr << "rotorsim: error: " << e.what() << "\n";
-        return 2;
-    } catch (const rotorsim::DivergenceError& e) {
-        std::cerr << "rotorsim: " << e.what() << "\n";
-        return 3;
-    } catch (const std::bad_alloc&) {
-        std::cerr << "rotorsim: error: out of memory\n";
-        return 2;
-    } catch (const std::exception& e) {
-        // not one of rotorsim's errors: a check is missing before the multibody library (whose
-        // multi-line text is no message for a user); one line, never the library's text
-        std::cerr << "rotorsim: error: internal error: the model or request reached the solver unchecked (please report it with the "
-                     "model file)\n";
-        (void)e;
-        return 2;
-    }
+    });
 }

@@ -73,6 +73,79 @@ RotorTestResult runBaileyStand(const ModelDesc& model, const BaileyRotorDesc& d,
     r.closedForm = true;
     return r;
 }
+/// Steps per revolution of the stand: a whole number, at most 2 deg of azimuth each, and the whole
+/// run (maxRevolutions of them) bounded before it starts.
+int standStepsPerRevolution(const ModelDesc& model, const RotorDesc& r, const RotorTestOptions& o) {
+    const double revTime = 2 * kPi / r.speed;
+    if (o.dt != 0 && !(o.dt >= kMinStep && o.dt <= revTime))
+        throw UsageError("rotor test stand: the step " + std::to_string(o.dt) + " s is outside [1e-6 s, one revolution (" +
+                         std::to_string(revTime) + " s)]");
+    const double dtMax = std::min(o.dt > 0 ? o.dt : model.settings.dt, revTime / 180);
+    // the stand's whole run (maxRevolutions of stepsPerRev steps) is bounded before it starts
+    const double stepsNeeded = std::ceil(revTime / dtMax - 1e-9);
+    if (!(dtMax >= kMinStep) || !(stepsNeeded * std::max(o.maxRevolutions, 1) <= kMaxStepsPerRun))
+        throw UsageError("rotor test stand: rotor '" + r.name + "' at " + std::to_string(r.speed) + " rad/s needs steps of " +
+                         std::to_string(dtMax) + " s, " + std::to_string(stepsNeeded) +
+                         " per revolution: outside the limits (a step >= 1e-6 s, at most 1e9 steps per run)");
+    const int stepsPerRev = static_cast<int>(stepsNeeded);
+    return stepsPerRev;
+}
+
+/// One revolution of the stand: its loads and flapping averaged over the revolution's steps.
+RotorTestResult flyRevolution(Simulation& sim, const RotorDesc& r, int stepsPerRev) {
+    RotorTestResult acc;
+    double b0 = 0, bc = 0, bs = 0;
+    int nb = 0;
+    double hubRoll = 0, hubPitch = 0;
+    for (int k = 0; k < stepsPerRev; ++k) {
+        sim.step();
+        const RotorLoads L = sim.getRotorLoads(r.name);
+        acc.CT += L.CT;
+        acc.CQ += L.CQ;
+        acc.CH += L.CH;
+        acc.CY += L.CY;
+        acc.thrust += L.thrust;
+        acc.torque += L.torque;
+        acc.power += L.power;
+        // at the blades: the inflow state times the ground-effect factor
+        acc.lambdaInduced += L.groundEffect * L.lambda0;
+        acc.lambdaTotal += L.lambdaClimb + L.groundEffect * L.lambda0;
+        acc.mu += L.mu;
+        hubRoll += L.hubRoll;
+        hubPitch += L.hubPitch;
+        for (size_t b = 0; b < L.tipFlap.size(); ++b) {
+            b0 += L.tipFlap[b];
+            bc += L.tipFlap[b] * std::cos(L.tipAzimuth[b]);
+            bs += L.tipFlap[b] * std::sin(L.tipAzimuth[b]);
+            ++nb;
+        }
+    }
+    const double n = stepsPerRev;
+    RotorTestResult res;
+    res.CT = acc.CT / n;
+    res.CQ = acc.CQ / n;
+    res.CP = res.CQ;
+    res.CH = acc.CH / n;
+    res.CY = acc.CY / n;
+    res.thrust = acc.thrust / n;
+    res.torque = acc.torque / n;
+    res.power = acc.power / n;
+    res.lambdaInduced = acc.lambdaInduced / n;
+    res.lambdaTotal = acc.lambdaTotal / n;
+    res.mu = acc.mu / n;
+    res.hubRoll = hubRoll / n;
+    res.hubPitch = hubPitch / n;
+    res.beta0 = b0 / nb;
+    res.beta1c = 2 * bc / nb;
+    res.beta1s = 2 * bs / nb;
+    res.figureOfMerit = figureOfMerit(res.CT, res.CP);
+    // hub moments as coefficients, with the thrust coefficient's density
+    const double qA = res.CT != 0 ? res.thrust / res.CT : 0; // rho A (Omega R)^2
+    res.CMx = qA > 0 ? res.hubRoll / (qA * r.radius) : 0;
+    res.CMy = qA > 0 ? res.hubPitch / (qA * r.radius) : 0;
+    return res;
+}
+
 } // namespace
 
 RotorTestResult runRotorTest(const ModelDesc& model, const RotorTestOptions& o) {
@@ -150,75 +223,14 @@ RotorTestResult runRotorTest(const ModelDesc& model, const RotorTestOptions& o) 
         if (p.name == rotor->hubPart) p.joint.initialRate = r.speed;
     checkModel(stand);
 
+    const int stepsPerRev = standStepsPerRevolution(model, r, o);
     SimulationOptions so;
-    const double revTime = 2 * kPi / r.speed;
-    // a whole number of steps per revolution, at most 2 deg of azimuth each
-    if (o.dt != 0 && !(o.dt >= kMinStep && o.dt <= revTime))
-        throw UsageError("rotor test stand: the step " + std::to_string(o.dt) + " s is outside [1e-6 s, one revolution (" +
-                         std::to_string(revTime) + " s)]");
-    const double dtMax = std::min(o.dt > 0 ? o.dt : model.settings.dt, revTime / 180);
-    // the stand's whole run (maxRevolutions of stepsPerRev steps) is bounded before it starts
-    const double stepsNeeded = std::ceil(revTime / dtMax - 1e-9);
-    if (!(dtMax >= kMinStep) || !(stepsNeeded * std::max(o.maxRevolutions, 1) <= kMaxStepsPerRun))
-        throw UsageError("rotor test stand: rotor '" + rotor->name + "' at " + std::to_string(r.speed) + " rad/s needs steps of " +
-                         std::to_string(dtMax) + " s, " + std::to_string(stepsNeeded) +
-                         " per revolution: outside the limits (a step >= 1e-6 s, at most 1e9 steps per run)");
-    const int stepsPerRev = static_cast<int>(stepsNeeded);
-    so.dt = revTime / stepsPerRev;
+    so.dt = 2 * kPi / r.speed / stepsPerRev;
     Simulation sim(stand, so);
     RotorTestResult res, prev;
     bool havePrev = false;
     for (int rev = 1; rev <= o.maxRevolutions; ++rev) {
-        RotorTestResult acc;
-        double b0 = 0, bc = 0, bs = 0;
-        int nb = 0;
-        double hubRoll = 0, hubPitch = 0;
-        for (int k = 0; k < stepsPerRev; ++k) {
-            sim.step();
-            const RotorLoads L = sim.getRotorLoads(r.name);
-            acc.CT += L.CT;
-            acc.CQ += L.CQ;
-            acc.CH += L.CH;
-            acc.CY += L.CY;
-            acc.thrust += L.thrust;
-            acc.torque += L.torque;
-            acc.power += L.power;
-            // at the blades: the inflow state times the ground-effect factor
-            acc.lambdaInduced += L.groundEffect * L.lambda0;
-            acc.lambdaTotal += L.lambdaClimb + L.groundEffect * L.lambda0;
-            acc.mu += L.mu;
-            hubRoll += L.hubRoll;
-            hubPitch += L.hubPitch;
-            for (size_t b = 0; b < L.tipFlap.size(); ++b) {
-                b0 += L.tipFlap[b];
-                bc += L.tipFlap[b] * std::cos(L.tipAzimuth[b]);
-                bs += L.tipFlap[b] * std::sin(L.tipAzimuth[b]);
-                ++nb;
-            }
-        }
-        const double n = stepsPerRev;
-        res = RotorTestResult{};
-        res.CT = acc.CT / n;
-        res.CQ = acc.CQ / n;
-        res.CP = res.CQ;
-        res.CH = acc.CH / n;
-        res.CY = acc.CY / n;
-        res.thrust = acc.thrust / n;
-        res.torque = acc.torque / n;
-        res.power = acc.power / n;
-        res.lambdaInduced = acc.lambdaInduced / n;
-        res.lambdaTotal = acc.lambdaTotal / n;
-        res.mu = acc.mu / n;
-        res.hubRoll = hubRoll / n;
-        res.hubPitch = hubPitch / n;
-        res.beta0 = b0 / nb;
-        res.beta1c = 2 * bc / nb;
-        res.beta1s = 2 * bs / nb;
-        res.figureOfMerit = figureOfMerit(res.CT, res.CP);
-        // hub moments as coefficients, with the thrust coefficient's density
-        const double qA = res.CT != 0 ? res.thrust / res.CT : 0; // rho A (Omega R)^2
-        res.CMx = qA > 0 ? res.hubRoll / (qA * r.radius) : 0;
-        res.CMy = qA > 0 ? res.hubPitch / (qA * r.radius) : 0;
+        res = flyRevolution(sim, r, stepsPerRev);
         res.revolutions = rev;
         if (havePrev && rev >= 4) {
             const double dCT = std::fabs(res.CT - prev.CT);
