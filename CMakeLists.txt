@@ -173,10 +173,25 @@ target_include_directories(rotorsim_adapters PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/
 target_link_libraries(rotorsim_adapters PUBLIC rotorsim Threads::Threads)
 
 # --- CLI: uses only the public API -----------------------------------------
+# batch studies (src/batch/, docs/batch.md): the case tables and the generator are plain C++ (the tests
+# link them too); the batch is spread over MPI ranks when MPI is found, else it runs serially
+add_library(rotorsim_batch STATIC src/batch/Csv.cpp src/batch/BatchGen.cpp)
+target_include_directories(rotorsim_batch PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(rotorsim_batch PRIVATE rotorsim nlohmann_json::nlohmann_json)
+enable_language(C) # FindMPI looks for the C bindings with the C compiler
+find_package(MPI COMPONENTS C)
 add_executable(rotorsim_cli src/cli/main.cpp src/cli/FlightTestCommands.cpp src/cli/FreqrespCommand.cpp src/cli/TrimCommands.cpp
-  src/cli/RealTimeRun.cpp)
+  src/cli/RealTimeRun.cpp src/cli/BatchCommands.cpp src/batch/CaseTable.cpp src/batch/CaseRun.cpp src/batch/Journal.cpp src/batch/Parallel.cpp)
 set_target_properties(rotorsim_cli PROPERTIES OUTPUT_NAME rotorsim)
-target_link_libraries(rotorsim_cli PRIVATE rotorsim rotorsim_adapters CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(rotorsim_cli PRIVATE rotorsim rotorsim_adapters rotorsim_batch CLI11::CLI11 nlohmann_json::nlohmann_json)
+if(MPI_C_FOUND)
+  target_link_libraries(rotorsim_cli PRIVATE MPI::MPI_C)
+  # the C API only: mpi.h would pull in the deprecated C++ bindings otherwise
+  set_source_files_properties(src/batch/Parallel.cpp PROPERTIES COMPILE_DEFINITIONS "ROTORSIM_HAVE_MPI;OMPI_SKIP_MPICXX;MPICH_SKIP_MPICXX")
+  message(STATUS "rotorsim batch: MPI ${MPI_C_VERSION} (mpirun -np N rotorsim batch ...)")
+else()
+  message(STATUS "rotorsim batch: no MPI found, batches run serially")
+endif()
 # the trim sweep's plot script (an installed rotorsim finds it in share/rotorsim/scripts; ROTORSIM_SCRIPTS overrides)
 target_compile_definitions(rotorsim_cli PRIVATE ROTORSIM_SCRIPTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scripts")
 
@@ -207,6 +222,14 @@ add_custom_target(fmu ALL DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/rotorsim.fmu)
 if(ROTORSIM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+# --- libFuzzer targets (clang only; scripts/fuzz.sh, docs/reliability.md): the model reader from a
+# string, the CSV table reader, the unit parser. The fuzz build reads no plugins. ---------------
+option(ROTORSIM_FUZZ "Build the libFuzzer targets in fuzz/ (needs clang and -fsanitize=fuzzer-no-link in the flags)" OFF)
+if(ROTORSIM_FUZZ)
+  target_compile_definitions(rotorsim_model PRIVATE ROTORSIM_FUZZING)
+  add_subdirectory(fuzz)
 endif()
 
 # --- micro-benchmarks (Google Benchmark), not part of the suite: bench/ and docs/performance.md ---

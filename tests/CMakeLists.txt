@@ -40,6 +40,9 @@ set(ROTORSIM_TESTS
   test_trim
   test_sweep
   test_adapters
+  test_batch
+  test_threads
+  test_reliability
 )
 # tests that fly the 2-DOF example plugin's model: the plugin from the tree's plugin directory
 set(ROTORSIM_TEST_PLUGIN_DIR ${CMAKE_BINARY_DIR}/plugins)
@@ -65,6 +68,10 @@ foreach(t ${ROTORSIM_TESTS})
     gtest_discover_tests(${t} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
   endif()
 endforeach()
+
+# two Simulations in two std::threads (docs/reliability.md: the ThreadSanitizer run)
+find_package(Threads REQUIRED)
+target_link_libraries(test_threads PRIVATE Threads::Threads)
 
 # --- extensions: the example plugins (examples/plugins) built in the tree as well, with their
 # checks, and plugins that must be refused (tests/plugins) ------------------------------------
@@ -103,3 +110,9 @@ target_link_libraries(test_sweep PRIVATE nlohmann_json::nlohmann_json)
 # the adapters (docs/adapters.md): the CLI with the blade-damage plugin, the Python tool, WGS-84 helpers
 target_link_libraries(test_adapters PRIVATE rotorsim_adapters)
 add_dependencies(test_adapters rotorsim_cli blade_damage)
+# the batch tests: the generator's code (rotorsim_batch) and, when the build has MPI, mpirun
+add_dependencies(test_batch rotorsim_cli)
+target_link_libraries(test_batch PRIVATE rotorsim_batch)
+if(MPI_C_FOUND AND MPIEXEC_EXECUTABLE)
+  target_compile_definitions(test_batch PRIVATE ROTORSIM_TEST_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+endif()

@@ -37,8 +37,8 @@ void addCondition(CLI::App* c, TrimArgs& a) {
     climb->excludes(gamma);
     c->add_option("--turn-rate-dps", a.turnRateDps, "steady coordinated turn [deg/s], right positive");
     c->add_option("--sideslip-deg", a.sideslipDeg, "sideslip [deg] (wind from the right positive)");
-    c->add_option("--altitude-m", a.altitudeM, "ISA altitude [m] (default 0)");
-    c->add_option("--isa-dev-c", a.isaDevC, "temperature offset from ISA [deg C] (default 0)");
+    c->add_option("--altitude-m", a.altitudeM, "ISA altitude [m] (default: the model's <atmosphere> altitude)");
+    c->add_option("--isa-dev-c", a.isaDevC, "temperature offset from ISA [deg C] (default: the model's <atmosphere> offset)");
     c->add_flag("--json", a.json, "print one JSON object");
 }
 
@@ -50,43 +50,30 @@ bool given(const CLI::App& sc, const char* opt) {
     return o && o->count() > 0;
 }
 
-void check(const CLI::App& sc, const char* opt, double v, bool ok, const char* what) {
-    if (given(sc, opt) && !(std::isfinite(v) && ok)) throw UsageError(std::string(opt) + " must be " + what + ", got " + std::to_string(v));
-}
-
-rotorsim::TrimCondition condition(const CLI::App& sc, const TrimArgs& a, double speedKt) {
-    check(sc, "--speed-kt", a.speedKt, a.speedKt >= 0 && a.speedKt < 400, "an airspeed in knots in [0, 400)");
-    check(sc, "--gamma-deg", a.gammaDeg, std::fabs(a.gammaDeg) < 60, "a flight-path angle within +-60 deg");
-    check(sc, "--turn-rate-dps", a.turnRateDps, std::fabs(a.turnRateDps) <= 30, "a turn rate within +-30 deg/s");
-    check(sc, "--sideslip-deg", a.sideslipDeg, std::fabs(a.sideslipDeg) < 60, "a sideslip within +-60 deg");
-    check(sc, "--altitude-m", a.altitudeM, a.altitudeM >= -1000 && a.altitudeM <= 20000, "an altitude in [-1000, 20000] m");
-    check(sc, "--isa-dev-c", a.isaDevC, std::fabs(a.isaDevC) <= 100, "a temperature offset within +-100 deg C");
-    check(sc, "--climb-fpm", a.climbFpm, true, "finite");
+rotorsim::TrimCondition condition(const CLI::App& sc, const TrimArgs& a, double speedKt, const rotorsim::Simulation& sim) {
     rotorsim::TrimRequest q;
     q.speedKt = speedKt;
     q.climbFpm = a.climbFpm;
-    if (given(sc, "--gamma-deg")) q.gammaDeg = a.gammaDeg;
+    if (given(sc, "--gamma-deg")) {
+        q.gammaDeg = a.gammaDeg;
+        if (!std::isfinite(a.gammaDeg)) throw UsageError("--gamma-deg must be a flight-path angle within +-60 deg, got " + std::to_string(a.gammaDeg));
+    }
     q.turnRateDps = a.turnRateDps;
     q.sideslipDeg = a.sideslipDeg;
     q.altitudeM = a.altitudeM;
     q.isaDevC = a.isaDevC;
-    return rotorsim::trimCondition(q);
+    checkTrimRequest(q, [](const char* name) { return "--" + std::string(name); }, false);
+    rotorsim::TrimCondition c = rotorsim::trimCondition(q);
+    // without the options, the model's own air (its <atmosphere> altitude and temperature offset)
+    if (!given(sc, "--altitude-m") && sim.hasProperty("atmosphere/altitude_m")) c.altitude = sim.getProperty("atmosphere/altitude_m");
+    if (!given(sc, "--isa-dev-c") && sim.hasProperty("atmosphere/temperature_offset_K"))
+        c.isaDeviation = sim.getProperty("atmosphere/temperature_offset_K");
+    return c;
 }
 
 rotorsim::ModelDesc airborneModel(const TrimArgs& a) {
     for (const auto& p : a.plugins) rotorsim::plugin::loadPlugin(p);
     return rotorsim::makeAirborne(rotorsim::loadModel(a.model));
-}
-
-nlohmann::ordered_json trimJson(const rotorsim::TrimResult& r) {
-    nlohmann::ordered_json j;
-    j["converged"] = r.converged;
-    j["iterations"] = r.iterations;
-    j["residual"] = std::max(r.residualAccel / rotorsim::kStandardGravity, r.residualAngular);
-    for (const auto& kv : r.values) j[kv.first] = kv.second;
-    j["evaluations"] = r.evaluations;
-    if (!r.converged) j["limit"] = r.limit;
-    return j;
 }
 
 void printTrim(const rotorsim::TrimResult& r, bool json) {
@@ -117,6 +104,56 @@ std::vector<double> parseSpeeds(const std::string& s) {
 
 } // namespace
 
+void checkTrimRequest(const rotorsim::TrimRequest& q, const std::function<std::string(const char*)>& name, bool modelAltitude) {
+    auto check = [&](const char* opt, double v, bool ok, const char* what) {
+        if (!ok) throw UsageError(name(opt) + " must be " + what + ", got " + std::to_string(v));
+    };
+    check("speed-kt", q.speedKt, std::isfinite(q.speedKt) && q.speedKt >= 0 && q.speedKt < 400, "an airspeed in knots in [0, 400)");
+    check("gamma-deg", q.gammaDeg, std::isnan(q.gammaDeg) ? std::isfinite(q.climbFpm) : std::fabs(q.gammaDeg) < 60, "a flight-path angle within +-60 deg");
+    check("turn-rate-dps", q.turnRateDps, std::fabs(q.turnRateDps) <= 30, "a turn rate within +-30 deg/s");
+    check("sideslip-deg", q.sideslipDeg, std::fabs(q.sideslipDeg) < 60, "a sideslip within +-60 deg");
+    check("altitude-m", q.altitudeM, (modelAltitude && std::isnan(q.altitudeM)) || (q.altitudeM >= -1000 && q.altitudeM <= 20000),
+          "an altitude in [-1000, 20000] m");
+    check("isa-dev-c", q.isaDevC, std::fabs(q.isaDevC) <= 100, "a temperature offset within +-100 deg C");
+    check("climb-fpm", q.climbFpm, std::isnan(q.climbFpm) ? std::isfinite(q.gammaDeg) : std::isfinite(q.climbFpm), "finite");
+}
+
+nlohmann::ordered_json trimJson(const rotorsim::TrimResult& r) {
+    nlohmann::ordered_json j;
+    j["converged"] = r.converged;
+    j["iterations"] = r.iterations;
+    j["residual"] = std::max(r.residualAccel / rotorsim::kStandardGravity, r.residualAngular);
+    for (const auto& kv : r.values) j[kv.first] = kv.second;
+    j["evaluations"] = r.evaluations;
+    if (!r.converged) j["limit"] = r.limit;
+    return j;
+}
+
+nlohmann::ordered_json linearizeJson(double speedKt, const rotorsim::Linearization& lin, const rotorsim::LinearizeOptions& lo,
+                                     const rotorsim::TrimResult& r) {
+    nlohmann::ordered_json j;
+    j["speed_kt"] = speedKt;
+    j["states"] = lin.states;
+    j["controls"] = lin.controls;
+    j["A"] = lin.A;
+    j["B"] = lin.B;
+    j["eigenvalues"] = nlohmann::json::array();
+    for (const auto& e : lin.eigenvalues) j["eigenvalues"].push_back({e[0], e[1]});
+    j["modes"] = nlohmann::json::array();
+    for (const auto& m : lin.modes)
+        j["modes"].push_back({{"name", m.name}, {"eigenvalue", {m.re, m.im}}, {"frequency_rad_s", m.frequency}, {"damping", m.damping}, {"shape", m.shape}});
+    j["state_steps"] = lin.stateSteps;
+    j["control_steps"] = lin.controlSteps;
+    if (lo.checkSteps) j["step_check"] = lin.stepCheck;
+    j["control_properties"] = lin.controlProperties;
+    if (!lin.gearing.empty()) j["gearing"] = lin.gearing;
+    if (lo.fullOrder)
+        j["full_order"] = {{"period_s", lin.full.period}, {"steps", lin.full.steps}, {"Phi", lin.full.Phi}, {"Gamma", lin.full.Gamma}, {"C", lin.full.C}};
+    j["trim"] = trimJson(r);
+    j["wall_s"] = lin.wallSeconds;
+    return j;
+}
+
 CLI::App* addTrimCommand(CLI::App& app, TrimArgs& a) {
     auto* c = app.add_subcommand("trim", "trim the free aircraft: controls, attitude, power and flapping (exit 4: no trim)");
     addCondition(c, a);
@@ -144,7 +181,7 @@ CLI::App* addLinearizeCommand(CLI::App& app, TrimArgs& a) {
 int cmdTrim(const CLI::App& sc, const TrimArgs& a) {
     rotorsim::Simulation sim(airborneModel(a));
     rotorsim::Trimmer t(sim, trimOptions(showProgress(a)));
-    const rotorsim::TrimResult r = t.trim(condition(sc, a, a.speedKt));
+    const rotorsim::TrimResult r = t.trim(condition(sc, a, a.speedKt, sim));
     if (showProgress(a)) std::fprintf(stderr, "\n");
     printTrim(r, a.json);
     if (!r.converged) std::cerr << "rotorsim: no trim: " << r.limit << "\n";
@@ -163,7 +200,7 @@ int cmdTrimSweep(const CLI::App& sc, const TrimArgs& a) {
     int failed = 0;
     bool header = false;
     for (size_t k = 0; k < speeds.size(); ++k) {
-        const rotorsim::TrimResult r = t.trim(condition(sc, a, speeds[k]));
+        const rotorsim::TrimResult r = t.trim(condition(sc, a, speeds[k], sim));
         const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
         if (showProgress(a))
             std::fprintf(stderr, "trim-sweep: %g kt (%zu of %zu) %s, %.0f s, about %.0f s left\n", speeds[k], k + 1, speeds.size(),
@@ -196,7 +233,7 @@ int cmdTrimSweep(const CLI::App& sc, const TrimArgs& a) {
 int cmdLinearize(const CLI::App& sc, const TrimArgs& a) {
     rotorsim::Simulation sim(airborneModel(a));
     rotorsim::Trimmer t(sim, trimOptions(showProgress(a)));
-    const rotorsim::TrimResult r = t.trim(condition(sc, a, a.speedKt));
+    const rotorsim::TrimResult r = t.trim(condition(sc, a, a.speedKt, sim));
     if (!r.converged) {
         std::cerr << "rotorsim: no trim: " << r.limit << "\n";
         return 4;
@@ -207,26 +244,7 @@ int cmdLinearize(const CLI::App& sc, const TrimArgs& a) {
     if (showProgress(a)) lo.progress = [](int d, int n) { std::fprintf(stderr, "\rlinearize: %d of %d evaluations   ", d, n); };
     const rotorsim::Linearization lin = rotorsim::linearize(t, lo);
     if (showProgress(a)) std::fprintf(stderr, "\n");
-    nlohmann::ordered_json j;
-    j["speed_kt"] = a.speedKt;
-    j["states"] = lin.states;
-    j["controls"] = lin.controls;
-    j["A"] = lin.A;
-    j["B"] = lin.B;
-    j["eigenvalues"] = nlohmann::json::array();
-    for (const auto& e : lin.eigenvalues) j["eigenvalues"].push_back({e[0], e[1]});
-    j["modes"] = nlohmann::json::array();
-    for (const auto& m : lin.modes)
-        j["modes"].push_back({{"name", m.name}, {"eigenvalue", {m.re, m.im}}, {"frequency_rad_s", m.frequency}, {"damping", m.damping}, {"shape", m.shape}});
-    j["state_steps"] = lin.stateSteps;
-    j["control_steps"] = lin.controlSteps;
-    if (lo.checkSteps) j["step_check"] = lin.stepCheck;
-    j["control_properties"] = lin.controlProperties;
-    if (!lin.gearing.empty()) j["gearing"] = lin.gearing;
-    if (lo.fullOrder)
-        j["full_order"] = {{"period_s", lin.full.period}, {"steps", lin.full.steps}, {"Phi", lin.full.Phi}, {"Gamma", lin.full.Gamma}, {"C", lin.full.C}};
-    j["trim"] = trimJson(r);
-    j["wall_s"] = lin.wallSeconds;
+    const nlohmann::ordered_json j = linearizeJson(a.speedKt, lin, lo, r);
     if (a.json) {
         std::cout << j.dump(2) << "\n";
         return 0;

@@ -1,6 +1,7 @@
 // rotorsim command line. Uses only the public API (and the extension API's plugin loader).
 #include <chrono>
 #include <unistd.h>
+#include "cli/BatchCommands.h"
 #include "cli/FlightTestCommands.h"
 #include "cli/RealTimeRun.h"
 #include "cli/TrimCommands.h"
@@ -123,6 +124,12 @@ rotorsim::ModelDesc loadModel(const Common& o) {
         auto mc = parseMassChange(m);
         if (!desc.findPart(mc.part)) throw UsageError("--mass-change: unknown part '" + mc.part + "'");
         desc.massChanges.push_back(mc);
+        // the checks a model file's <mass_change> gets (finite, physical, no massless free root)
+        try {
+            rotorsim::checkModel(desc);
+        } catch (const rotorsim::ModelError& e) {
+            throw UsageError("--mass-change '" + m + "': " + e.getMessage());
+        }
     }
     return desc;
 }
@@ -324,6 +331,7 @@ int cmdRotor(const Common& o, const StandArgs& a) {
                             {"figure_of_merit", r.figureOfMerit}, {"thrust_N", r.thrust}, {"torque_N_m", r.torque},
                             {"power_W", r.power}};
         std::cout << j.dump() << "\n";
+        if (!r.converged) std::cerr << "rotorsim: rotor test stand: not periodic after " << r.revolutions << " revolutions\n";
         return r.converged ? 0 : 3;
     }
     if (r.closedForm) std::printf("rotor test stand, %s: analytic rotor, closed-form revolution averages\n", desc.name.c_str());
@@ -335,6 +343,7 @@ int cmdRotor(const Common& o, const StandArgs& a) {
     if (std::isnan(r.figureOfMerit)) std::printf("FM n/a (needs thrust and absorbed power)\n");
     else std::printf("FM %.4f%s\n", r.figureOfMerit, t.windSpeed != 0 ? " (a hover measure)" : "");
     std::printf("thrust %.1f N  torque %.1f N m  power %.1f W\n", r.thrust, r.torque, r.power);
+    if (!r.converged) std::cerr << "rotorsim: rotor test stand: not periodic after " << r.revolutions << " revolutions\n";
     return r.converged ? 0 : 3;
 }
 
@@ -441,6 +450,32 @@ void checkNumbers(CLI::App* sc, const Common& o) {
 
 } // namespace
 
+/// Run a subcommand: rotorsim's errors become one line on stderr and their exit code (README).
+template <class F>
+int withExitCodes(F&& f) {
+    try {
+        return f();
+    } catch (const rotorsim::ModelError& e) {
+        std::cerr << "rotorsim: error: " << e.what() << "\n";
+        return 1;
+    } catch (const rotorsim::UsageError& e) {
+        std::cerr << "rotorsim: error: " << e.what() << "\n";
+        return 2;
+    } catch (const rotorsim::DivergenceError& e) {
+        std::cerr << "rotorsim: " << e.what() << "\n";
+        return 3;
+    } catch (const std::bad_alloc&) {
+        std::cerr << "rotorsim: error: out of memory\n";
+        return 2;
+    } catch (const std::exception&) {
+        // not one of rotorsim's errors: a check is missing before the multibody library (whose
+        // multi-line text is no message for a user); one line, never the library's text
+        std::cerr << "rotorsim: error: internal error: the model or request reached the solver unchecked (please report it with the "
+                     "model file)\n";
+        return 2;
+    }
+}
+
 int main(int argc, char** argv) {
     // the adapters' model-file elements (<shared_memory>, <console>, <flightgear>) for every subcommand
     rotorsim::cli::registerAdapters();
@@ -492,15 +527,21 @@ int main(int argc, char** argv) {
     auto* trim = cli::addTrimCommand(app, trimArgs);
     auto* trimSweep = cli::addTrimSweepCommand(app, trimArgs);
     auto* linearize = cli::addLinearizeCommand(app, trimArgs);
+    cli::BatchArgs batchArgs;
+    auto* batch = cli::addBatchCommand(app, batchArgs);
+    auto* batchGen = cli::addBatchGenCommand(app, batchArgs);
+    auto* batchPlot = cli::addBatchPlotCommand(app, batchArgs);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
         const int rc = app.exit(e);
         return rc == 0 ? 0 : 2;
     }
-    try {
+    return withExitCodes([&] {
         CLI::App* sc = app.get_subcommands().front();
         checkNumbers(sc, o);
+        // run and liftoff write o.out (fly and freqresp have an output directory of their own)
+        if ((sc == run || sc == liftoff) && sc->count("--out") && o.out.empty()) throw UsageError("--out needs a file name (it is empty)");
         if (run->parsed()) return cmdRun(o, realTime);
         if (bench->parsed()) return cmdBench(o);
         if (liftoff->parsed()) return cmdLiftoff(o);
@@ -511,19 +552,10 @@ int main(int argc, char** argv) {
         if (trim->parsed()) return cli::cmdTrim(*trim, trimArgs);
         if (trimSweep->parsed()) return cli::cmdTrimSweep(*trimSweep, trimArgs);
         if (linearize->parsed()) return cli::cmdLinearize(*linearize, trimArgs);
+        if (batch->parsed()) return cli::cmdBatch(batchArgs);
+        if (batchGen->parsed()) return cli::cmdBatchGen(batchArgs);
+        if (batchPlot->parsed()) return cli::cmdBatchPlot(batchArgs);
         checkStandNumbers(rotor, stand);
         return cmdRotor(o, stand);
-    } catch (const rotorsim::ModelError& e) {
-        std::cerr << "rotorsim: error: " << e.what() << "\n";
-        return 1;
-    } catch (const rotorsim::UsageError& e) {
-        std::cerr << "rotorsim: error: " << e.what() << "\n";
-        return 2;
-    } catch (const rotorsim::DivergenceError& e) {
-        std::cerr << "rotorsim: " << e.what() << "\n";
-        return 3;
-    } catch (const std::exception& e) {
-        std::cerr << "rotorsim: error: " << e.what() << "\n";
-        return 2;
-    }
+    });
 }

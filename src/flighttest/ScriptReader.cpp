@@ -4,10 +4,12 @@
 // reader's strict kind: an unknown element or attribute, a missing one, a bad number is an error
 // "FILE:LINE: <element>: reason".
 #include "flighttest/ScriptXml.h"
+#include "model/Table.h"
 #include "rotorsim/Simulation.h"
 
 #include <tinyxml2.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -141,7 +143,7 @@ std::string elementNear(const std::string& text, int line) {
 ScriptDesc parse(const std::string& text, const xml::Ctx& ctx) {
     tinyxml2::XMLDocument doc;
     if (doc.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS) {
-        const int line = doc.ErrorLineNum();
+        const int line = std::max(1, doc.ErrorLineNum()); // an empty document: tinyxml2 says line 0
         throw ModelError(ctx.file, line, elementNear(text, line), std::string("XML syntax error: ") + doc.ErrorName());
     }
     if (!doc.RootElement()) throw ModelError(ctx.file, 1, "", "no root element; expected <script>");
@@ -154,14 +156,9 @@ ScriptDesc parse(const std::string& text, const xml::Ctx& ctx) {
 namespace fs = std::filesystem;
 
 ScriptDesc loadScript(const std::string& path) {
-    std::error_code ec;
-    if (fs::is_directory(path, ec)) throw ModelError(path, 0, "", "is a directory, not a script file");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw ModelError(path, 0, "", "cannot open script file");
-    std::stringstream ss;
-    ss << in.rdbuf();
+    const std::string text = readBoundedFile(path, kMaxModelFileBytes, "script file");
     const std::string dir = fs::path(path).parent_path().string();
-    return script::parse(ss.str(), xml::Ctx{path, dir, ""});
+    return script::parse(text, xml::Ctx{path, dir, ""});
 }
 
 ScriptDesc loadScriptFromString(const std::string& text, const std::string& sourceName) {

@@ -162,9 +162,20 @@ std::vector<double> Elem::values(const Dim& dim, size_t count) {
     while (ss >> tok) {
         char* end = nullptr;
         const double v = std::strtod(tok.c_str(), &end);
-        if (*end != '\0' || !std::isfinite(v)) fail("value '" + tok + "' is not a finite number");
+        // a decimal number only (strtod would also take 0x10, infinity, nan(...))
+        const bool whole = *end == '\0' && tok.find_first_not_of("0123456789+-.eE") == std::string::npos; // before tok is shortened
+        if (tok.size() > 60) tok = tok.substr(0, 40) + "...(" + std::to_string(tok.size()) + " characters)"; // for the message
+        if (!whole || !std::isfinite(v)) fail("value '" + tok + "' is not a finite number");
         // the check is on the value in SI: a unit's scale may overflow a finite number
         if (!std::isfinite(v * scale)) fail("value '" + tok + "' is not a finite number in SI units");
+        // a nonzero magnitude below 1e-30 in SI (5e-324, 1e-300) is no physical quantity: in a
+        // division or a product it becomes inf or NaN (docs/model-format.md, "Physical ranges")
+        if (v != 0 && std::fabs(v * scale) < 1e-30)
+            fail("value '" + tok + "' is " + fmtNum(v * scale) + " in SI: a nonzero value below 1e-30 is no physical quantity (0 or a real value)");
+        const double limit = units::maxMagnitude(dim);
+        if (std::fabs(v * scale) > limit)
+            fail("value '" + tok + "' is " + fmtNum(v * scale) + " in SI, beyond the physical range of " + units::describe(dim) +
+                 " (|x| <= " + fmtNum(limit) + ", docs/model-format.md)");
         out.push_back(v * scale);
     }
     if (count != 0 && out.size() != count)

@@ -173,7 +173,7 @@ struct Simulation::Impl : public plugin::StepContext {
     }
 
     [[noreturn]] void diverged(double t, const std::string& extra) {
-        recorder.flush();
+        recorder.flush(true);
         const int bad = findBadState();
         if (bad >= 0) {
             const double v = state().getY()[bad];
@@ -197,8 +197,11 @@ struct Simulation::Impl : public plugin::StepContext {
         const double t = state().getTime();
         try {
             stepper->step(dt);
-        } catch (const std::exception& e) {
-            diverged(t + dt, std::string(" (") + e.what() + ")");
+        } catch (const UsageError&) {
+            throw; // a component's write error (the recorder), not a divergence
+        } catch (const std::exception&) {
+            // the multibody library's multi-line text is no message for a user (docs/reliability.md)
+            diverged(t + dt, " (the multibody solver stopped on a non-finite value)");
         }
         ++steps;
         if (findBadState() >= 0) diverged(state().getTime(), "");
@@ -220,7 +223,7 @@ struct Simulation::Impl : public plugin::StepContext {
     Snapshot initial;
 
     const MobilizedBody& root() const {
-        if (asmb.rootPart < 0) throw UsageError("the model's root part is fixed to ground: it has no flight state");
+        if (asmb.rootPart < 0) throw UsageError("the model's root part has no free joint (it is fixed to ground or on a slider): it has no flight state");
         return asmb.matter.getMobilizedBody(asmb.parts[static_cast<size_t>(asmb.rootPart)].mobod);
     }
     void findReferencePoint() {
