@@ -19,12 +19,12 @@ set(CMAKE_INSTALL_RPATH "$ORIGIN/../lib")
 option(ROTORSIM_BUILD_TESTS "Build the test suite" ON)
 
 find_package(Simbody 3.7 REQUIRED CONFIG)
+include(cmake/RotorsimSimbody.cmake) # which Simbody (Debian's, or the Release one of scripts/build-simbody.sh)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(tinyxml2 REQUIRED CONFIG)
 find_package(CLI11 REQUIRED CONFIG)
 find_package(nlohmann_json 3 REQUIRED CONFIG)
 
-include(cmake/RotorsimSimbody.cmake)
 
 # --- aero/: plain C++ on Eigen, knows no Simbody ---------------------------
 add_library(rotorsim_aero OBJECT
@@ -150,8 +150,8 @@ target_link_libraries(rotorsim PRIVATE tinyxml2::tinyxml2 Eigen3::Eigen PkgConfi
 add_library(rotorsim_plugin INTERFACE)
 target_link_libraries(rotorsim_plugin INTERFACE rotorsim SimTKsimbody SimTKmath SimTKcommon)
 target_include_directories(rotorsim_plugin SYSTEM INTERFACE ${Simbody_INCLUDE_DIR})
-# Debian's Simbody is built without NDEBUG, and a Simbody header changes a class layout under it
-target_compile_options(rotorsim_plugin INTERFACE -UNDEBUG)
+# a plugin compiles Simbody's headers in the library's own NDEBUG mode (cmake/RotorsimSimbody.cmake)
+target_compile_options(rotorsim_plugin INTERFACE ${ROTORSIM_SIMBODY_NDEBUG_FLAG})
 target_compile_features(rotorsim_plugin INTERFACE cxx_std_17)
 set_target_properties(rotorsim_plugin PROPERTIES EXPORT_NAME plugin)
 add_library(rotorsim::plugin ALIAS rotorsim_plugin)
