@@ -23,6 +23,7 @@ import csv
 import json
 import os
 import re
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -37,13 +38,19 @@ RESPONSE_CHANNELS = re.compile(r"^fuselage/(p|q|r)_deg_s$|^fuselage/(phi|theta|p
                                r"^rotor/main/omega_rad_s$")
 
 
-def model_copy(model, integrator, dt, tag):
+def model_copy(model, integrator, dt, tag, workdir):
     text = open(model).read()
     text, n1 = re.subn(r'(<simulation[^>]*integrator=")[^"]*(")', r"\g<1>%s\g<2>" % integrator, text, count=1)
     text, n2 = re.subn(r'<dt value="[^"]*" unit="s"/>', '<dt value="%.17g" unit="s"/>' % dt, text, count=1)
     if n1 != 1 or n2 != 1:
         sys.exit("accuracy.py: %s: no <simulation integrator=...> or <dt value=... unit=\"s\"/> to replace" % model)
-    path = os.path.join(os.path.dirname(os.path.abspath(model)), ".accuracy_%s_%s" % (tag, os.path.basename(model)))
+    # beside the model's own tables (file="..." is read relative to the model file), in the work directory
+    d = os.path.join(workdir, "model")
+    os.makedirs(d, exist_ok=True)
+    for f in os.listdir(os.path.dirname(os.path.abspath(model))):
+        if f.endswith(".csv") and not os.path.exists(os.path.join(d, f)):
+            shutil.copy(os.path.join(os.path.dirname(os.path.abspath(model)), f), d)
+    path = os.path.join(d, "%s_%s" % (tag, os.path.basename(model)))
     open(path, "w").write(text)
     return path
 
@@ -76,16 +83,19 @@ def revolution_mean(t, x, period):
 
 
 def run_case(exe, model, script, speed, integrator, dt, tag, workdir):
-    copy = model_copy(model, integrator, dt, tag)
+    copy = model_copy(model, integrator, dt, tag, workdir)
     try:
         trim = json.loads(subprocess.run([exe, "trim", copy, "--speed-kt", str(speed), "--json"], check=True,
                                          capture_output=True, text=True).stdout)
         out = os.path.join(workdir, tag)
+        os.makedirs(out, exist_ok=True)
+        open(os.path.join(out, "trim.json"), "w").write(json.dumps(trim, indent=1) + "\n")
         subprocess.run([exe, "fly", copy, script_copy(script, dt, workdir, tag), "--out", out, "--json"], check=True,
                        capture_output=True, text=True)
         return trim, read_csv(os.path.join(out, "run.csv"))
     finally:
         os.remove(copy)
+
 
 
 def channel_error(t_ref, ref, t, x, t_end):
@@ -98,7 +108,9 @@ def channel_error(t_ref, ref, t, x, t_end):
 def compare(ref_trim, ref_run, trim, run):
     res = {"trim_deg": {k: trim[k] - ref_trim[k] for k in TRIM_ANGLES if k in ref_trim}}
     res["trim_power_rel"] = trim["power_W"] / ref_trim["power_W"] - 1
-    t_ref, t = ref_run["simulation/time_s"], run["simulation/time_s"]
+    # script time: the CSV's time is the simulation's, which starts where the trim's settling ended
+    t_ref = ref_run["simulation/time_s"] - ref_run["simulation/time_s"][0]
+    t = run["simulation/time_s"] - run["simulation/time_s"][0]
     t_end = min(t_ref[-1], t[-1])
     period = 2 * np.pi / ref_run["rotor/main/omega_rad_s"][0]
     raw, avg = {}, {}
@@ -127,12 +139,15 @@ def main():
     ap.add_argument("--ref-dt", type=float, default=0.00025)
     ap.add_argument("--case", action="append", default=[], help="NAME:INTEGRATOR:DT")
     ap.add_argument("--json")
+    ap.add_argument("--keep", help="write the runs into this directory and keep them")
     a = ap.parse_args()
     text = open(a.model).read()
     own_int = re.search(r'<simulation[^>]*integrator="([^"]*)"', text).group(1)
     own_dt = float(re.search(r'<dt value="([^"]*)" unit="s"/>', text).group(1))
     cases = [c.split(":") for c in a.case] or [["own", own_int, str(own_dt)]]
-    with tempfile.TemporaryDirectory() as work:
+    with tempfile.TemporaryDirectory() as tmp:
+        work = a.keep or tmp
+        os.makedirs(work, exist_ok=True)
         ref_trim, ref_run = run_case(a.rotorsim, a.model, a.script, a.speed_kt, "rk4", a.ref_dt, "ref", work)
         report = {"model": a.model, "script": a.script, "speed_kt": a.speed_kt,
                   "reference": {"integrator": "rk4", "dt_s": a.ref_dt, "trim": {k: ref_trim[k] for k in TRIM_ANGLES + ["power_W"]}},

@@ -6,16 +6,20 @@
 #
 #   scripts/build-simbody.sh [PREFIX]
 #
-# PREFIX defaults to $ROTORSIM_SIMBODY_PREFIX, else ~/.cache/rotorsim/simbody-VERSION-release. Nothing
-# is rebuilt when PREFIX already holds this version (the stamp file .rotorsim-simbody); about 6 min on
-# 2 cores otherwise. Needs a deb-src entry for Debian's archive: added (as
+# PREFIX defaults to $ROTORSIM_SIMBODY_PREFIX, else ~/.cache/rotorsim/simbody-VERSION-release (with
+# -O3 etc. in the name when ROTORSIM_SIMBODY_OPT is set). Nothing is rebuilt when PREFIX already holds
+# this version and these flags (the stamp file .rotorsim-simbody); about 6 min on 2 cores otherwise.
+# ROTORSIM_SIMBODY_OPT replaces Simbody's Release optimisation flag -O2 (e.g. "-O3", "-O3 -march=native";
+# docs/performance.md measured both). Needs a deb-src entry for Debian's archive: added (as
 # /etc/apt/sources.list.d/rotorsim-deb-src.sources, from debian.sources) when apt has none.
 set -euo pipefail
 version=$(dpkg-query -W -f='${Version}' libsimbody-dev 2>/dev/null) || {
   echo "build-simbody.sh: libsimbody-dev is not installed (run scripts/setup-debian.sh first)" >&2; exit 1; }
-prefix=${1:-${ROTORSIM_SIMBODY_PREFIX:-${XDG_CACHE_HOME:-$HOME/.cache}/rotorsim/simbody-${version}-release}}
+opt=${ROTORSIM_SIMBODY_OPT:--O2}
+tag=""; [ "$opt" != "-O2" ] && tag="$(printf '%s' "$opt" | tr -c 'A-Za-z0-9=' '_')"
+prefix=${1:-${ROTORSIM_SIMBODY_PREFIX:-${XDG_CACHE_HOME:-$HOME/.cache}/rotorsim/simbody-${version}-release${tag}}}
 stamp="$prefix/.rotorsim-simbody"
-if [ -f "$stamp" ] && [ "$(cat "$stamp")" = "$version release" ]; then echo "$prefix"; exit 0; fi
+if [ -f "$stamp" ] && [ "$(cat "$stamp")" = "$version release $opt" ]; then echo "$prefix"; exit 0; fi
 
 SUDO=""; [ "$(id -u)" -ne 0 ] && SUDO="sudo"
 need=()
@@ -35,12 +39,14 @@ trap 'rm -rf "$work"' EXIT
 (cd "$work" && apt-get source -qq "simbody=$version" >/dev/null 2>&1) || {
   echo "build-simbody.sh: apt-get source simbody=$version failed" >&2; exit 1; }
 srcdir=$(find "$work" -maxdepth 1 -type d -name 'simbody-*' | head -1)
+# Simbody forces its Release flags into the cache ("-DNDEBUG -O2 ..."): the optimisation level is set there
+sed -i "s|\"-DNDEBUG -O2 |\"-DNDEBUG $opt |g" "$srcdir/CMakeLists.txt"
 launcher=(); command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
-echo "build-simbody.sh: building Simbody $version (Release) into $prefix" >&2
+echo "build-simbody.sh: building Simbody $version (Release, $opt) into $prefix" >&2
 cmake -S "$srcdir" -B "$work/build" -DCMAKE_BUILD_TYPE=Release -DCMAKE_INSTALL_PREFIX="$prefix" \
   -DBUILD_TESTING=OFF -DBUILD_EXAMPLES=OFF -DBUILD_VISUALIZER=OFF -DBUILD_TESTS_AND_EXAMPLES_STATIC=OFF \
   -DBUILD_TESTS_AND_EXAMPLES_SHARED=OFF -DINSTALL_DOCS=OFF -DSIMBODY_VISUALIZER_INSTALL_DIR="$prefix/libexec/simbody" "${launcher[@]}" >/dev/null
 cmake --build "$work/build" -j"$(nproc)" >/dev/null
 cmake --install "$work/build" >/dev/null
-echo "$version release" > "$stamp"
+echo "$version release $opt" > "$stamp"
 echo "$prefix"

@@ -173,4 +173,32 @@ TEST(Integrators, AllKindsRunAndConverge) {
     EXPECT_LT(e1 / e2, 8.0);
 }
 
+TEST(Integrators, OwnExplicitMethodsHaveTheirOrder) {
+    // Kutta's third-order and Heun's second-order methods: the global error of the teetering rotor's
+    // free response must fall as h^p [Hairer, Norsett & Wanner, Solving ODEs I, Thm II.3.6]: halving the
+    // step divides it by 2^p = 8 and 4. Reference: RK4 at 2e-5 s (its own error < 1e-10 deg there).
+    auto m = rotorsim::loadModel(rt::sourcePath("models/teeter2.xml"));
+    m.settings.gravity = 0;
+    auto teeterAt = [&](rotorsim::IntegratorKind kind, double dt) {
+        rotorsim::SimulationOptions o;
+        o.useModelIntegrator = false;
+        o.integrator = kind;
+        o.dt = dt;
+        rotorsim::Simulation sim(m, o);
+        sim.advanceTo(0.5);
+        return sim.getChannel("teeter_deg");
+    };
+    const double ref = teeterAt(rotorsim::IntegratorKind::RK4, 2e-5);
+    using K = rotorsim::IntegratorKind;
+    const double k1 = std::fabs(teeterAt(K::Kutta3, 1e-3) - ref), k2 = std::fabs(teeterAt(K::Kutta3, 5e-4) - ref);
+    const double h1 = std::fabs(teeterAt(K::Heun2, 1e-3) - ref), h2 = std::fabs(teeterAt(K::Heun2, 5e-4) - ref);
+    std::printf("[ measured ] teeter at 0.5 s, error at 1 / 0.5 ms: kutta3 %.3g / %.3g deg (ratio %.2f), heun2 %.3g / %.3g deg (ratio %.2f)\n",
+                k1, k2, k1 / k2, h1, h2, h1 / h2);
+    // asymptotic ratios 8 and 4; the band allows the next term of the error expansion at these steps
+    EXPECT_NEAR(k1 / k2, 8.0, 2.0);
+    EXPECT_NEAR(h1 / h2, 4.0, 1.0);
+    EXPECT_EQ(rotorsim::integratorFromString("kutta3"), K::Kutta3);
+    EXPECT_STREQ(rotorsim::toString(K::Heun2), "heun2");
+}
+
 } // namespace

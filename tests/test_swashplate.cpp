@@ -246,4 +246,51 @@ TEST(StandPrescribedPitch, SameAsConstraintInForwardFlightWithCyclic) {
     expectSameStand(o);
 }
 
+// The stand's equilibrium start (the default) against the cold start flown to its periodic solution:
+// the same rotor two ways. Cold: undeflected blades and no inflow, 60 revolutions with the revolution
+// test off (tolerance 0), where the lag transient (about 7x smaller per 4-revolution period) has
+// decayed below 1e-12. Hover: the equilibrium is the periodic solution, so kWarmHoverTol (1e-6
+// relative, far inside the 1e-4 revolution test) and at most 3 revolutions. Edgewise flight: the
+// harmonic transient is left to decay, so the revolution test's own 1e-4 bounds the difference.
+constexpr double kWarmHoverTol = 1e-6;
+
+rotorsim::RotorTestResult coldStand(const rotorsim::ModelDesc& m, rotorsim::RotorTestOptions o) {
+    o.equilibriumStart = false;
+    o.tolerance = 0;
+    o.maxRevolutions = 60;
+    return rotorsim::runRotorTest(m, o);
+}
+
+TEST(StandEquilibriumStart, HoverIsPeriodicAtOnce) {
+    const auto model = rotorsim::loadModel(rt::sourcePath("models/uh60a_articulated.xml"));
+    rotorsim::RotorTestOptions o;
+    o.collective = 16 * rt::kPi / 180;
+    const auto warm = rotorsim::runRotorTest(model, o);
+    const auto cold = coldStand(model, o);
+    std::printf("[ measured ] hover stand: equilibrium start CT %.10g in %d rev; cold start CT %.10g after %d rev\n", warm.CT,
+                warm.revolutions, cold.CT, cold.revolutions);
+    ASSERT_TRUE(warm.converged);
+    EXPECT_LE(warm.revolutions, 3);
+    EXPECT_NEAR(warm.CT, cold.CT, kWarmHoverTol * cold.CT);
+    EXPECT_NEAR(warm.CQ, cold.CQ, kWarmHoverTol * cold.CQ);
+    EXPECT_NEAR(warm.beta0, cold.beta0, kWarmHoverTol);
+}
+
+TEST(StandEquilibriumStart, ForwardFlightReachesTheColdPeriodicSolution) {
+    const auto model = rotorsim::loadModel(rt::sourcePath("models/uh60a_articulated.xml"));
+    rotorsim::RotorTestOptions o;
+    o.collective = 12 * rt::kPi / 180;
+    o.windSpeed = 40;
+    o.shaftAngle = -4 * rt::kPi / 180;
+    o.cyclicSine = -3 * rt::kPi / 180;
+    const auto warm = rotorsim::runRotorTest(model, o);
+    const auto cold = coldStand(model, o);
+    std::printf("[ measured ] 40 m/s stand: equilibrium start CT %.10g beta1c %.6f deg in %d rev; cold CT %.10g beta1c %.6f deg\n",
+                warm.CT, warm.beta1c * 180 / rt::kPi, warm.revolutions, cold.CT, cold.beta1c * 180 / rt::kPi);
+    ASSERT_TRUE(warm.converged);
+    EXPECT_NEAR(warm.CT, cold.CT, o.tolerance * cold.CT);
+    EXPECT_NEAR(warm.beta1c, cold.beta1c, o.tolerance);
+    EXPECT_NEAR(warm.beta1s, cold.beta1s, o.tolerance);
+}
+
 } // namespace

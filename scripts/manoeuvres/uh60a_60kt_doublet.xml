@@ -18,7 +18,7 @@
   <event name="lateral doublet" time="7">
     <doublet property="fcs/lateral" amplitude="0.05" width="1"/>
   </event>
-  <output properties="fcs/*,fuselage/*,rotor/main/theta*_rad,rotor/main/omega_rad_s" rate_hz="100"/>
+  <output properties="fcs/*,fuselage/*,rotor/main/theta*_rad,rotor/main/omega_rad_s" rate_hz="60"/>
   <criterion name="pitch within 20 deg" property="fuselage/theta_deg" min="-20" max="20" relative="true"/>
   <criterion name="roll within 20 deg" property="fuselage/phi_deg" min="-20" max="20" relative="true"/>
 </script>

@@ -15,7 +15,7 @@
   <event name="longitudinal step" time="1">
     <step property="fcs/longitudinal" delta="0.02"/>
   </event>
-  <output properties="fcs/*,fuselage/*,rotor/main/theta*_rad,rotor/main/omega_rad_s" rate_hz="100"/>
+  <output properties="fcs/*,fuselage/*,rotor/main/theta*_rad,rotor/main/omega_rad_s" rate_hz="60"/>
   <criterion name="pitch within 30 deg" property="fuselage/theta_deg" min="-30" max="30" relative="true"/>
   <criterion name="roll within 30 deg" property="fuselage/phi_deg" min="-30" max="30" relative="true"/>
   <criterion name="rotor speed within 3 %" property="rotor/main/omega_rad_s" min="26.19" max="27.81"/>

@@ -27,7 +27,7 @@
       <hold attitude="fuselage/height_m" control="fcs/collective" bound="10" kp="0.01" kd="0.02" ki="0.002" authority="0.2"/>
     </pilot>
   </event>
-  <output properties="fcs/*,fuselage/*,rotor/main/theta*_rad,rotor/main/omega_rad_s" rate_hz="100"/>
+  <output properties="fcs/*,fuselage/*,rotor/main/theta*_rad,rotor/main/omega_rad_s" rate_hz="60"/>
   <criterion name="pitch held within 5 deg" property="fuselage/theta_deg" min="-5" max="5" relative="true" from="5" to="100"/>
   <criterion name="roll held within 10 deg" property="fuselage/phi_deg" min="-10" max="10" relative="true" from="5" to="100"/>
   <criterion name="rotor speed within 3 %" property="rotor/main/omega_rad_s" min="26.19" max="27.81"/>

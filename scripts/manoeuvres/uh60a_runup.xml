@@ -24,7 +24,7 @@
   <event name="engine 1 fails" time="50">
     <set property="engine[1]/failed" value="1"/>
   </event>
-  <output properties="rotor/main/omega_rad_s,rotor/main/drive_torque_N_m,rotor/main/drive/engine_mode,engine[*]/ng,engine[*]/turbine_torque_N_m,engine[*]/failed,fuselage/height_m,fuselage/phi_deg,fuselage/theta_deg,fuselage/psi_deg" rate_hz="50"/>
+  <output properties="rotor/main/omega_rad_s,rotor/main/drive_torque_N_m,rotor/main/drive/engine_mode,engine[*]/ng,engine[*]/turbine_torque_N_m,engine[*]/failed,fuselage/height_m,fuselage/phi_deg,fuselage/theta_deg,fuselage/psi_deg" rate_hz="60"/>
   <criterion name="rotor governed, two engines" property="rotor/main/omega_rad_s" min="26.46" max="27.54" from="40" to="50"/>
   <criterion name="engine failure: rotor speed dip" property="rotor/main/omega_rad_s" min="25.65" max="27.54" from="50" to="60"/>
   <criterion name="governed again on one engine" property="rotor/main/omega_rad_s" min="26.73" max="27.27" from="60" to="70"/>

@@ -22,8 +22,9 @@ plugin::ComponentKind simulationKind() {
   <output channels="fuselage/*,rotor/main/omega_rad_s"/>
 </simulation>)";
     k.settings = {
-        {"@integrator", "", "rk4", "rk4, rk3, see2 (also semi-explicit-euler2), rkmerson",
-         "fixed-step integrator: rk4 classic 4-stage Runge-Kutta with constraint projection; rk3 Simbody RungeKutta3; "
+        {"@integrator", "", "rk4", "rk4, kutta3, heun2, rk3, see2 (also semi-explicit-euler2), rkmerson",
+         "fixed-step integrator: rk4 classic 4-stage Runge-Kutta, kutta3 Kutta's 3-stage third order, heun2 Heun's "
+         "2-stage second order (all three ours, with constraint projection); rk3 Simbody RungeKutta3; "
          "see2 Simbody SemiExplicitEuler2 (first order); rkmerson Simbody RungeKuttaMerson"},
         {"dt", "s", "0.001", "> 0, not longer than a non-zero duration", "fixed step (rotorsim run --dt overrides it)"},
         {"duration", "s", "5", ">= 0", "default run length (rotorsim run --duration overrides it)"},

@@ -367,6 +367,8 @@ const char* toString(IntegratorKind k) {
     case IntegratorKind::RK3: return "rk3";
     case IntegratorKind::SemiExplicitEuler2: return "see2";
     case IntegratorKind::RKMerson: return "rkmerson";
+    case IntegratorKind::Kutta3: return "kutta3";
+    case IntegratorKind::Heun2: return "heun2";
     }
     return "rk4";
 }
@@ -376,7 +378,9 @@ IntegratorKind integratorFromString(const std::string& s) {
     if (s == "rk3") return IntegratorKind::RK3;
     if (s == "see2" || s == "semi-explicit-euler2") return IntegratorKind::SemiExplicitEuler2;
     if (s == "rkmerson") return IntegratorKind::RKMerson;
-    throw UsageError("unknown integrator '" + s + "': expected rk4, rk3, see2 or rkmerson");
+    if (s == "kutta3") return IntegratorKind::Kutta3;
+    if (s == "heun2") return IntegratorKind::Heun2;
+    throw UsageError("unknown integrator '" + s + "': expected rk4, kutta3, heun2, rk3, see2 or rkmerson");
 }
 
 } // namespace rotorsim

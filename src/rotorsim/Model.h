@@ -361,7 +361,7 @@ struct BaileyRotorDesc {
     int sourceLine = 0;
 };
 
-enum class IntegratorKind { RK4, RK3, SemiExplicitEuler2, RKMerson };
+enum class IntegratorKind { RK4, RK3, SemiExplicitEuler2, RKMerson, Kutta3, Heun2 };
 
 /// Bounds of every run (docs/model-format.md, "Limits"): a fixed step of at least 1 us (the elastic
 /// rotor's step is 1e-4 s; below 1 us a double's time loses the step after a day of simulated time)

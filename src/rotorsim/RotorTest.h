@@ -30,6 +30,10 @@ struct RotorTestOptions {
     FeatheringMode feathering = FeatheringMode::Prescribed;
     int maxRevolutions = 120;
     double tolerance = 1e-4;      ///< relative change of CT, and [rad] change of flapping, between revolutions
+    /// Start the blades and the inflow at their equilibrium in the hub frame (a Newton solve, see
+    /// docs/performance.md): in hover the periodic solution itself. false: from the model's own
+    /// initial state (blades undeflected, no inflow), which needs many more revolutions.
+    bool equilibriumStart = true;
 };
 
 struct RotorTestResult {

@@ -16,6 +16,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <array>
 #include <vector>
 
 namespace rotorsim {
@@ -210,6 +211,11 @@ public:
     /// normalises quaternions, applies prescribed motions and projects onto constraints.
     std::vector<double> getStateVector() const;
     void setStateVector(const std::vector<double>& y);
+    /// The time derivative of getStateVector() at the current state (q', u', z'; realizes it to
+    /// the Acceleration stage, so the next step reuses the evaluation).
+    std::vector<double> calcStateVectorDerivative() const;
+    /// How many of getStateVector()'s values are q, u and z.
+    std::array<int, 3> getStateVectorSizes() const;
 
     /// Warnings found when the simulation was built (e.g. a drive-train or
     /// damper coupling too fast for the fixed step), one sentence each.

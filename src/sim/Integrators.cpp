@@ -10,9 +10,26 @@ namespace {
 
 constexpr double kProjectionTolerance = 1e-10; // constraint error left after a step [rad]
 
-class RK4Stepper : public Stepper {
+/// An explicit Runge-Kutta method: stages c_i, coefficients a_ij (j < i) and weights b_j / den
+/// [Hairer, Norsett & Wanner, Solving Ordinary Differential Equations I, 2nd ed. 1993, II.1, Table 1.1-1.2].
+struct Tableau {
+    int stages;
+    double c[4];
+    double a[4][3];
+    double bNum[4], bDen; ///< weights as integers over a common denominator (the classic RK4 sum, bit for bit)
+};
+/// Classic fourth-order [Kutta 1901; Hairer et al., Table II.1.2 left].
+constexpr Tableau kClassicRK4{4, {0, 0.5, 0.5, 1}, {{}, {0.5}, {0, 0.5}, {0, 0, 1}}, {1, 2, 2, 1}, 6};
+/// Kutta's third-order method [Hairer et al., Table II.1.1 right: c = 0, 1/2, 1; b = 1/6, 4/6, 1/6].
+constexpr Tableau kKutta3{3, {0, 0.5, 1}, {{}, {0.5}, {-1, 2}}, {1, 4, 1}, 6};
+/// Heun's second-order method, the explicit trapezoidal rule [Hairer et al., II.1, eq. 1.7].
+constexpr Tableau kHeun2{2, {0, 1}, {{}, {1}}, {1, 1}, 2};
+
+/// Our own fixed-step explicit Runge-Kutta over y = (q, u, z), then the free root's quaternion
+/// normalised (or the constraints projected) and prescribed motion applied.
+class ExplicitRKStepper : public Stepper {
 public:
-    RK4Stepper(const MultibodySystem& sys, const StepperNeeds& n) : m_sys(sys), m_needs(n) {}
+    ExplicitRKStepper(const MultibodySystem& sys, const StepperNeeds& n, const Tableau& t) : m_sys(sys), m_needs(n), m_t(t) {}
     void initialize(const State& s) override {
         m_state = s;
         m_sys.realize(m_state, Stage::Velocity);
@@ -20,7 +37,7 @@ public:
     }
     const State& getState() const override { return m_state; }
     State& updState() override { return m_state; }
-    int getStagesPerStep() const override { return 4; }
+    int getStagesPerStep() const override { return m_t.stages; }
     void setPrescribing(bool on) override { m_prescribe = on; }
 
     void step(double h) override {
@@ -28,15 +45,17 @@ public:
         m_y0 = m_state.getY();
         // an output read since the last step (the stand's loads, an acceleration channel) has
         // already evaluated the start state: its derivatives are k1, bit for bit
-        if (m_state.getSystemStage() >= Stage::Acceleration) m_k1 = m_state.getYDot();
-        else eval(t0, m_y0, m_k1);
-        m_tmp = m_y0 + (0.5 * h) * m_k1;
-        eval(t0 + 0.5 * h, m_tmp, m_k2);
-        m_tmp = m_y0 + (0.5 * h) * m_k2;
-        eval(t0 + 0.5 * h, m_tmp, m_k3);
-        m_tmp = m_y0 + h * m_k3;
-        eval(t0 + h, m_tmp, m_k4);
-        m_tmp = m_y0 + (h / 6.0) * (m_k1 + 2.0 * m_k2 + 2.0 * m_k3 + m_k4);
+        if (m_state.getSystemStage() >= Stage::Acceleration) m_k[0] = m_state.getYDot();
+        else eval(t0, m_y0, m_k[0]);
+        for (int i = 1; i < m_t.stages; ++i) {
+            m_tmp = m_y0;
+            for (int j = 0; j < i; ++j)
+                if (m_t.a[i][j] != 0) m_tmp += (m_t.a[i][j] * h) * m_k[j];
+            eval(t0 + m_t.c[i] * h, m_tmp, m_k[i]);
+        }
+        m_sum = m_t.bNum[0] * m_k[0];
+        for (int j = 1; j < m_t.stages; ++j) m_sum += m_t.bNum[j] * m_k[j];
+        m_tmp = m_y0 + (h / m_t.bDen) * m_sum;
         m_state.setTime(t0 + h);
         m_state.updY() = m_tmp;
         if (m_needs.motions || m_prescribe) m_sys.prescribe(m_state);
@@ -86,8 +105,9 @@ private:
     std::vector<int> m_quatQ;
     bool m_ownQuaternions = false;
     bool m_prescribe = false;
+    Tableau m_t;
     State m_state;
-    Vector m_y0, m_k1, m_k2, m_k3, m_k4, m_tmp;
+    Vector m_y0, m_k[4], m_sum, m_tmp;
 };
 
 template <class Integ>
@@ -140,12 +160,14 @@ private:
 
 std::unique_ptr<Stepper> makeStepper(IntegratorKind kind, const MultibodySystem& system, const StepperNeeds& needs) {
     switch (kind) {
-    case IntegratorKind::RK4: return std::make_unique<RK4Stepper>(system, needs);
+    case IntegratorKind::RK4: return std::make_unique<ExplicitRKStepper>(system, needs, kClassicRK4);
+    case IntegratorKind::Kutta3: return std::make_unique<ExplicitRKStepper>(system, needs, kKutta3);
+    case IntegratorKind::Heun2: return std::make_unique<ExplicitRKStepper>(system, needs, kHeun2);
     case IntegratorKind::RK3: return std::make_unique<SimbodyStepper<RungeKutta3Integrator>>(system, 3);
     case IntegratorKind::SemiExplicitEuler2: return std::make_unique<SimbodyStepper<SemiExplicitEuler2Integrator>>(system, 2);
     case IntegratorKind::RKMerson: return std::make_unique<SimbodyStepper<RungeKuttaMersonIntegrator>>(system, 5);
     }
-    return std::make_unique<RK4Stepper>(system, needs);
+    return std::make_unique<ExplicitRKStepper>(system, needs, kClassicRK4);
 }
 
 } // namespace rotorsim

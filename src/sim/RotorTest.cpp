@@ -8,6 +8,8 @@
 #include "rotorsim/Math.h"
 #include "rotorsim/plugin/Registry.h"
 
+#include <Eigen/Dense>
+
 #include <cmath>
 #include <set>
 
@@ -148,6 +150,74 @@ RotorTestResult flyRevolution(Simulation& sim, const RotorDesc& r, int stepsPerR
 
 } // namespace
 
+/// The stand's blade coordinates that the prescribed motion leaves free: those a changed value of
+/// which setStateVector keeps (the hub and feathering coordinates are overwritten by their motions).
+std::vector<int> freeCoordinates(Simulation& sim, std::vector<double> y, int nq) {
+    std::vector<int> free;
+    for (int i = 0; i < nq; ++i) {
+        const double keep = y[i];
+        y[i] = keep + 1e-3;
+        sim.setStateVector(y);
+        if (std::fabs(sim.getStateVector()[i] - (keep + 1e-3)) < 1e-12) free.push_back(i);
+        y[i] = keep;
+    }
+    sim.setStateVector(y);
+    return free;
+}
+
+/// Start the stand at the blades' equilibrium in the rotating frame: the free blade coordinates q and
+/// the component states z (the inflow) at which, with the blades at rest relative to the hub (u = 0),
+/// the blade accelerations and the state rates vanish. In axisymmetric flight (hover, axial flow) that
+/// is the periodic solution itself, a fixed point in the hub frame; in edgewise flow it is the pose
+/// at the starting azimuth, which sets the slow mean coning, lag and inflow close to their periodic
+/// values so that only the fast harmonic transient remains. Newton's method on the residual
+/// (u'_free, z') with a forward-difference Jacobian (Eigen's column-pivoting QR); the cold start is
+/// kept when it does not converge in kMaxIter iterations. Returns whether it converged.
+bool startAtEquilibrium(Simulation& sim) {
+    constexpr int kMaxIter = 8;
+    constexpr double kTol = 1e-9; // residual [rad/s^2 and the states' rates]: far below the revolution test's
+    const auto [nq, nu, nz] = sim.getStateVectorSizes();
+    if (nq != nu) return false; // a quaternion on the stand: no one-to-one q <-> u
+    const std::vector<double> cold = sim.getStateVector();
+    std::vector<double> y0 = cold;
+    for (int i = nq; i < nq + nu; ++i) y0[i] = 0;
+    const std::vector<int> free = freeCoordinates(sim, y0, nq);
+    const int n = static_cast<int>(free.size()) + nz;
+    auto unknowns = [&](const std::vector<double>& y) {
+        Eigen::VectorXd x(n);
+        for (size_t k = 0; k < free.size(); ++k) x[k] = y[free[k]];
+        for (int k = 0; k < nz; ++k) x[free.size() + k] = y[nq + nu + k];
+        return x;
+    };
+    auto residual = [&](const Eigen::VectorXd& x) {
+        std::vector<double> y = y0;
+        for (size_t k = 0; k < free.size(); ++k) y[free[k]] = x[k];
+        for (int k = 0; k < nz; ++k) y[nq + nu + k] = x[free.size() + k];
+        sim.setStateVector(y);
+        const std::vector<double> yd = sim.calcStateVectorDerivative();
+        Eigen::VectorXd r(n);
+        for (size_t k = 0; k < free.size(); ++k) r[k] = yd[nq + free[k]];
+        for (int k = 0; k < nz; ++k) r[free.size() + k] = yd[nq + nu + k];
+        return r;
+    };
+    Eigen::VectorXd x = unknowns(y0), r = residual(x);
+    for (int it = 0; it < kMaxIter && r.norm() > kTol; ++it) {
+        Eigen::MatrixXd J(n, n);
+        for (int j = 0; j < n; ++j) {
+            Eigen::VectorXd xp = x;
+            const double h = 1e-7 * std::max(1.0, std::fabs(x[j]));
+            xp[j] += h;
+            J.col(j) = (residual(xp) - r) / h;
+        }
+        x -= J.colPivHouseholderQr().solve(r);
+        r = residual(x);
+        if (!r.allFinite()) break;
+    }
+    if (r.allFinite() && r.norm() <= kTol) return true;
+    sim.setStateVector(cold);
+    return false;
+}
+
 RotorTestResult runRotorTest(const ModelDesc& model, const RotorTestOptions& o) {
     const double numbers[] = {o.collective, o.cyclicSine, o.cyclicCosine, o.rotorSpeed, o.windSpeed, o.shaftAngle, o.height, o.dt, o.tolerance};
     for (double v : numbers)
@@ -227,12 +297,15 @@ RotorTestResult runRotorTest(const ModelDesc& model, const RotorTestOptions& o) 
     SimulationOptions so;
     so.dt = 2 * kPi / r.speed / stepsPerRev;
     Simulation sim(stand, so);
+    // from the equilibrium the revolutions are periodic at once in hover; the first comparison is then
+    // revolutions 2 and 3 (a harmonic transient in edgewise flow shows as a change between them)
+    const int firstTest = o.equilibriumStart && startAtEquilibrium(sim) ? 3 : 4;
     RotorTestResult res, prev;
     bool havePrev = false;
     for (int rev = 1; rev <= o.maxRevolutions; ++rev) {
         res = flyRevolution(sim, r, stepsPerRev);
         res.revolutions = rev;
-        if (havePrev && rev >= 4) {
+        if (havePrev && rev >= firstTest) {
             const double dCT = std::fabs(res.CT - prev.CT);
             const double dB = std::max({std::fabs(res.beta0 - prev.beta0), std::fabs(res.beta1c - prev.beta1c),
                                         std::fabs(res.beta1s - prev.beta1s)});

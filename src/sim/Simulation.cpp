@@ -467,6 +467,20 @@ std::vector<double> Simulation::getStateVector() const {
     return y;
 }
 
+std::vector<double> Simulation::calcStateVectorDerivative() const {
+    const State& s = m_impl->realized(Stage::Acceleration);
+    std::vector<double> yd;
+    yd.reserve(static_cast<size_t>(s.getNY()));
+    for (const Vector* v : {&s.getQDot(), &s.getUDot(), &s.getZDot()})
+        for (int i = 0; i < v->size(); ++i) yd.push_back((*v)[i]);
+    return yd;
+}
+
+std::array<int, 3> Simulation::getStateVectorSizes() const {
+    const State& s = m_impl->state();
+    return {s.getNQ(), s.getNU(), s.getNZ()};
+}
+
 void Simulation::setStateVector(const std::vector<double>& y) {
     auto& im = *m_impl;
     State s = im.state();
