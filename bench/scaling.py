@@ -210,8 +210,20 @@ def fit(out):
         put("per_step_above_baseline_vs_blades_10s", [r["b"] for r in ten], [r["Iabove"] for r in ten], "10 segments, %d..%d blades" % (ten[0]["b"], ten[-1]["b"]))
     # stable step against segments (4 blades)
     put("stable_dt_vs_segments_4b", s4, [r["dt"] for r in four], "4 blades, %d..%d segments" % (min(s4), max(s4)))
+    # affine model of the per-step cost: I = I0 + c_b * blades + c_s * blades * segments (O(n): each
+    # body costs the same); its largest relative residual says how far from linear the cost is
+    A = np.array([[1.0, r["b"], r["b"] * r["s"]] for r in rot]); y = np.array([r["I"] for r in rot])
+    coef, *_ = np.linalg.lstsq(A, y, rcond=None)
+    resid = (A @ coef - y) / y
+    fits["affine_per_step"] = dict(I0=float(coef[0]), per_blade=float(coef[1]), per_segment=float(coef[2]),
+                                   max_rel_residual=float(np.abs(resid).max()), points=len(y),
+                                   rotorless_measured=I0)
     json.dump(fits, open(os.path.join(out, "fits.json"), "w"), indent=1)
     for k, v in fits.items():
+        if k == "affine_per_step":
+            print("affine fit: instr./step = %.0f + %.0f * blades + %.0f * blades * segments (max relative residual %.2f %%, %d points; rotorless measured %.0f)"
+                  % (v["I0"], v["per_blade"], v["per_segment"], 100 * v["max_rel_residual"], v["points"], v["rotorless_measured"]))
+            continue
         print("%-48s exponent %.3f +- %.3f (R^2 %.4f; %s)" % (k, v["exponent"], v["se"], v["r2"], v["range"]))
     # markdown table
     md = ["| configuration | blades | segments | bodies | mobilities | stable dt [ms] | instr./step | above baseline | instr. per simulated s | wall µs/step (median of 5; range) |",
@@ -247,6 +259,10 @@ def fit(out):
         if b == 4: continue
         sub = sorted([r for r in rot if r["b"] == b], key=lambda r: r["s"])
         ax[2].semilogy([r["s"] for r in sub], [1e3 * r["dt"] for r in sub], ".", ms=9, label="%d blades" % b)
+    ss = [1, 2, 5, 10, 15, 20]
+    pred = [min(v["h_rk4"] for v in modes(k).values()) for k in ss]
+    ax[2].semilogy(ss, [1e3 * h for h in pred], "k--", label="RK4 bound of the blade's highest mode (linear model)")
+    ax[2].semilogy(ss, [1e3 * min(v["h_imag"] for v in modes(k).values()) for k in ss], "k:", label="same, structural damping left out")
     ax[2].axhline(0.625, color="r", ls=":", label="0.625 ms (required for 20 segments)")
     ax[2].set(xlabel="segments per blade", ylabel="stable step [ms]", title="RK4 stable step (ladder)")
     for a in ax: a.grid(True, which="both", alpha=0.3); a.legend(fontsize=7)

@@ -2,8 +2,9 @@
 # Scaling of the per-step cost and of the stable step with the rotor's size (issue 13, point 4).
 # Usage: bench/scaling.sh [GRID] [OUTDIR] [JOBS]   (after the rotorsim_cli build; docs/performance.md)
 #   GRID  full  : 2,3,4,5,6,8 blades x 1,2,5,10,15,20 segments (36 rotors)
+#         (the default; 12.6 min wall with JOBS=2 on the loaded 2-core machine, 2026-12-21)
 #         cross : 4 blades x all segments, all blade counts x 10 segments, 2 and 8 blades x 1 and 20
-#                 segments (15 rotors; the default: the full grid is over the CPU budget on this machine)
+#                 segments (15 rotors, 5 min wall)
 #   OUTDIR default build/scaling;  JOBS configurations at a time (default 1; at most the cores)
 # For every rotor variant of models/bo105_hingeless.xml (blade count and segments changed, the blade's
 # distributed data unchanged) and the rotorless baseline (the same file without <rotor>):
@@ -15,7 +16,7 @@
 # then bench/scaling.py fit: results.csv, table.md, fits.json, docs/scaling.png.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-GRID=${1:-cross}
+GRID=${1:-full}
 OUT=${2:-build/scaling}
 JOBS=${3:-1}
 B=build/rotorsim
