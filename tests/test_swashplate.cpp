@@ -251,13 +251,17 @@ TEST(StandPrescribedPitch, SameAsConstraintInForwardFlightWithCyclic) {
 // test off (tolerance 0), where the lag transient (about 7x smaller per 4-revolution period) has
 // decayed below 1e-12. Hover: the equilibrium is the periodic solution, so kWarmHoverTol (1e-6
 // relative, far inside the 1e-4 revolution test) and at most 3 revolutions. Edgewise flight: the
-// harmonic transient is left to decay, so the revolution test's own 1e-4 bounds the difference.
+// equilibrium of the starting azimuth leaves a harmonic transient, which excites the lag mode (period
+// about 4 revolutions); both starts must reach the same periodic solution (kSamePeriodicTol), and the
+// default stop, which compares consecutive revolutions only, must lie within kStandCtTol of it.
 constexpr double kWarmHoverTol = 1e-6;
+constexpr double kSamePeriodicTol = 1e-8; // both at 45 revolutions: the transients below rounding
+constexpr double kStandCtTol = 2e-3;      // the speed issue's bound on the stand's CT (0.2 %)
 
-rotorsim::RotorTestResult coldStand(const rotorsim::ModelDesc& m, rotorsim::RotorTestOptions o) {
-    o.equilibriumStart = false;
+rotorsim::RotorTestResult coldStand(const rotorsim::ModelDesc& m, rotorsim::RotorTestOptions o, bool equilibrium = false) {
+    o.equilibriumStart = equilibrium;
     o.tolerance = 0;
-    o.maxRevolutions = 60;
+    o.maxRevolutions = equilibrium ? 45 : 60;
     return rotorsim::runRotorTest(m, o);
 }
 
@@ -283,14 +287,17 @@ TEST(StandEquilibriumStart, ForwardFlightReachesTheColdPeriodicSolution) {
     o.windSpeed = 40;
     o.shaftAngle = -4 * rt::kPi / 180;
     o.cyclicSine = -3 * rt::kPi / 180;
-    const auto warm = rotorsim::runRotorTest(model, o);
+    const auto stop = rotorsim::runRotorTest(model, o);
+    const auto warm = coldStand(model, o, true);
     const auto cold = coldStand(model, o);
-    std::printf("[ measured ] 40 m/s stand: equilibrium start CT %.10g beta1c %.6f deg in %d rev; cold CT %.10g beta1c %.6f deg\n",
-                warm.CT, warm.beta1c * 180 / rt::kPi, warm.revolutions, cold.CT, cold.beta1c * 180 / rt::kPi);
-    ASSERT_TRUE(warm.converged);
-    EXPECT_NEAR(warm.CT, cold.CT, o.tolerance * cold.CT);
-    EXPECT_NEAR(warm.beta1c, cold.beta1c, o.tolerance);
-    EXPECT_NEAR(warm.beta1s, cold.beta1s, o.tolerance);
+    std::printf("[ measured ] 40 m/s stand: periodic CT %.10g (equilibrium start) / %.10g (cold); default stop CT %.10g "
+                "after %d rev (%+.2e relative)\n",
+                warm.CT, cold.CT, stop.CT, stop.revolutions, stop.CT / cold.CT - 1);
+    EXPECT_NEAR(warm.CT, cold.CT, kSamePeriodicTol * cold.CT);
+    EXPECT_NEAR(warm.beta1c, cold.beta1c, kSamePeriodicTol);
+    EXPECT_NEAR(warm.beta1s, cold.beta1s, kSamePeriodicTol);
+    ASSERT_TRUE(stop.converged);
+    EXPECT_NEAR(stop.CT, cold.CT, kStandCtTol * cold.CT);
 }
 
 } // namespace
