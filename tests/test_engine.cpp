@@ -1,8 +1,9 @@
 // Engines, freewheel, governor.
 //  - run-up from rest reaches the governed speed (within 2 %) with no sustained oscillation;
 //  - after a collective step the rotor speed recovers with the slowest time constant of the
-//    linearised rotor + engine + governor loop, built here from the model's equations and
-//    parameters and solved with Eigen (within 10 %, issue acceptance);
+//    linearised rotor + engine + governor loop, its coefficients finite differences of the
+//    simulation's own component derivatives and drive torque at the settled state (not the
+//    engine's equations), solved with Eigen (within 10 %, issue acceptance);
 //  - the freewheel disengages when the rotor overspeeds the turbine.
 #include "TestUtil.h"
 #include "rotorsim/Model.h"
@@ -14,11 +15,19 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <functional>
+#include <string>
+#include <vector>
 
 namespace {
 
 constexpr double kSpeedTol = 0.02;         // issue: governed speed within 2 %
 constexpr double kTimeConstantTol = 0.10;  // issue: 10 %
+// the largest speed change after the collective step, simulated against the linear loop driven by
+// the stand's steady load step: that step leaves out the flap and inflow transient that follows a
+// collective step (measured +9.2 % on this stand); 15 % keeps it and fails a hub torque 1.5 x the
+// drive's (-18 %)
+constexpr double kExcursionTol = 0.15;
 
 rotorsim::ModelDesc stand() { return rotorsim::loadModel(rt::sourcePath("tests/engine_stand.xml")); }
 
@@ -41,6 +50,90 @@ TEST(Engine, RunUpFromRestReachesGovernedSpeed) {
     EXPECT_LT(hi - lo, 1e-3 * 27.0); // no sustained oscillation
 }
 
+/// The hub's generalized speed's index in getStateVector(): the speed entry (after the nq
+/// coordinates) that moves the rotor-speed channel.
+size_t hubSpeedIndex(rotorsim::Simulation& sim) {
+    const auto y = sim.getStateVector();
+    const size_t nu = size_t(sim.getNumMobilities()), nz = sim.getComponentStateNames().size(), nq = y.size() - nu - nz;
+    const double w = sim.getChannel("main_omega_rad_s");
+    for (size_t i = nq; i < nq + nu; ++i) {
+        if (y[i] != w) continue;
+        auto yp = y;
+        yp[i] += 1e-3;
+        sim.setStateVector(yp);
+        const bool moves = std::fabs(sim.getChannel("main_omega_rad_s") - w - 1e-3) < 1e-9;
+        sim.setStateVector(y);
+        if (moves) return i;
+    }
+    ADD_FAILURE() << "no generalized speed is the rotor speed";
+    return 0;
+}
+
+/// d(x)/d(rotor speed, then each state in \p z) by central differences at the current state.
+Eigen::VectorXd slopes(rotorsim::Simulation& sim, size_t iu, const std::vector<std::string>& z, const std::function<double()>& x) {
+    Eigen::VectorXd d(Eigen::Index(z.size() + 1));
+    const auto y = sim.getStateVector();
+    constexpr double hW = 1e-4; // [rad/s]: 4e-6 of the rotor speed
+    for (double sgn : {1.0, -1.0}) {
+        auto yp = y;
+        yp[iu] += sgn * hW;
+        sim.setStateVector(yp);
+        d(0) += sgn * x() / (2 * hW);
+    }
+    sim.setStateVector(y);
+    for (size_t j = 0; j < z.size(); ++j) {
+        const double z0 = sim.getComponentState(z[j]), h = 1e-6 * std::max(1.0, std::fabs(z0));
+        sim.setComponentState(z[j], z0 + h);
+        const double hi = x();
+        sim.setComponentState(z[j], z0 - h);
+        d(Eigen::Index(j + 1)) = (hi - x()) / (2 * h);
+        sim.setComponentState(z[j], z0);
+    }
+    return d;
+}
+
+/// The loop's matrix in [rotor speed, engine and governor states]: the states' rows from their
+/// derivatives, the rotor speed's from (drive torque - aerodynamic torque) / shaft inertia, the
+/// aerodynamic torque's speed slope measured on the test stand at constant speed (collective \p th).
+Eigen::MatrixXd measuredLoopMatrix(rotorsim::Simulation& sim, const rotorsim::ModelDesc& m, double th, double W) {
+    std::vector<std::string> z;
+    for (const auto& n : sim.getComponentStateNames())
+        if (n.rfind("engine[", 0) == 0 || n.find("governor_integral") != std::string::npos) z.push_back(n);
+    const size_t iu = hubSpeedIndex(sim);
+    const Eigen::Index n = Eigen::Index(z.size() + 1);
+    Eigen::MatrixXd A(n, n);
+    for (size_t i = 0; i < z.size(); ++i)
+        A.row(Eigen::Index(i + 1)) = slopes(sim, iu, z, [&] { return sim.getComponentStateDerivative(z[i]); }).transpose();
+    rotorsim::RotorTestOptions ro;
+    ro.collective = th;
+    ro.tolerance = 1e-7;
+    ro.rotorSpeed = W * 1.01;
+    const double qHi = rotorsim::runRotorTest(m, ro).torque;
+    ro.rotorSpeed = W * 0.99;
+    const double dQdW = (qHi - rotorsim::runRotorTest(m, ro).torque) / (0.02 * W);
+    const double J = sim.getRotorShaftInertia("main");
+    A.row(0) = slopes(sim, iu, z, [&] { return sim.getChannel("rotor/main/drive_torque_N_m"); }).transpose() / J;
+    A(0, 0) -= dQdW / J;
+    std::printf("[ measured ] %zu engine/governor states, shaft inertia %.1f kg m^2, load slope %.1f N m s/rad\n", z.size(), J, dQdW);
+    return A;
+}
+
+/// The largest rotor-speed excursion |dOmega| of the linear loop \p A after a step \p dQ of the
+/// load torque [N m] at t = 0 (the rotor-speed row takes -dQ / J), by RK4 over \p span s.
+double linearExcursion(const Eigen::MatrixXd& A, double dQ, double J, double span) {
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(A.rows()), b = Eigen::VectorXd::Zero(A.rows());
+    b(0) = -dQ / J;
+    const auto f = [&](const Eigen::VectorXd& y) -> Eigen::VectorXd { return A * y + b; };
+    constexpr double h = 1e-3; // [s]: 0.09 of the fastest pole's time constant (1/87 s)
+    double droop = 0;
+    for (double t = 0; t < span; t += h) {
+        const Eigen::VectorXd k1 = f(x), k2 = f(x + 0.5 * h * k1), k3 = f(x + 0.5 * h * k2), k4 = f(x + h * k3);
+        x += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+        droop = std::max(droop, std::fabs(x(0)));
+    }
+    return droop;
+}
+
 TEST(Engine, CollectiveStepRecoveryMatchesLinearisedGovernor) {
     auto m = stand();
     m.rotors[0].engines.startRunning = true;
@@ -53,66 +146,33 @@ TEST(Engine, CollectiveStepRecoveryMatchesLinearisedGovernor) {
     sim.setControl("main.theta0", th2);
     const double t0 = sim.getTime();
     std::vector<double> t, e;
-    double minW = 1e9;
+    double minW = 1e9, maxDev = 0;
     while (sim.getTime() < t0 + 60) { // the slowest pair has a period of ~10-20 s
         sim.step();
         const double w = sim.getChannel("main_omega_rad_s");
         minW = std::min(minW, w);
+        maxDev = std::max(maxDev, std::fabs(w - 27.0));
         t.push_back(sim.getTime() - t0);
         e.push_back(27.0 - w);
     }
-    // --- the linearised loop about the new equilibrium, from the model's parameters ---
-    const auto& es = m.rotors[0].engines;
-    const auto& en = es.engines[0];
-    const double G = es.gearRatio, N = double(es.engines.size()), W = 27.0;
-    const double ng = sim.getChannel("main_e1_ng_1"), wt = G * W;
-    // rotor polar inertia: hub + blades (lag inertia about the hinge + 2 e S + m e^2), turbines reflected
-    const double e0 = 0.38, mb = 116.53, S = 385.66, Ilag = 2050.81 + 2.7;
-    const double Jr = 60 + 4 * (Ilag + 2 * e0 * S + mb * e0 * e0);
-    const double J = Jr + N * G * G * en.turbineInertia;
-    // load slope dQ/dOmega at the new collective, measured on the test stand at constant speed
-    rotorsim::RotorTestOptions ro;
-    ro.collective = th2;
-    ro.tolerance = 1e-7;
-    ro.rotorSpeed = W * 1.01;
-    const double qHi = rotorsim::runRotorTest(m, ro).torque;
-    ro.rotorSpeed = W * 0.99;
-    const double qLo = rotorsim::runRotorTest(m, ro).torque;
-    const double dQdW = (qHi - qLo) / (0.02 * W);
-    // Provenance of the derivatives below: the engine's static torque, fuel and gas-generator
-    // equations [NLR, Real-time helicopter simulation using the blade element method, 4.2.7] as the
-    // model implements them (Qs = Qr p^2 (2 - wt / wr) with p = (Ng - 0.5) / 0.5, the loss Qr c
-    // (wt / wr)^2, time constants over Ng), linearised by hand. They are the same equations as the
-    // code's, so this test does not check those equations: it checks the closed loop the simulation
-    // integrates (engine states, freewheel, gearing, governor, and the rotor's load slope measured
-    // on the test stand) against the linear analysis of that loop, two different computations.
-    const double ngc = std::max(ng, 0.2);
-    const double T2 = en.torqueLag / ngc, T1 = en.torqueLead / ngc, tg = en.ggTimeConstant / ngc;
-    const double p = std::max(0.0, ng - 0.5) / 0.5;
-    const double aNg = en.ratedTorque * 2 * p / 0.5 * (2 - wt / en.ratedTurbineSpeed);
-    const double aW = -en.ratedTorque * p * p / en.ratedTurbineSpeed * G; // d Qs / d Omega
-    const double aLoss = en.turbineLoss * en.ratedTorque * 2 * wt / (en.ratedTurbineSpeed * en.ratedTurbineSpeed) * G;
-    const double kw = (1 - en.ngIdle) / (1 - en.wfIdle);
-    const double gain = G * (1 - es.lossFraction) * N;
-    // states [dW, dWf, dNg, dx, dI]; dQt = dx + (T1/T2)(dQs - dx), dQs = aNg dNg + aW dW, de = -dW / W
-    Eigen::Matrix<double, 5, 5> A = Eigen::Matrix<double, 5, 5>::Zero();
-    const double r = T1 / T2;
-    A(0, 0) = (gain * (r * aW - aLoss) - dQdW) / J;
-    A(0, 2) = gain * r * aNg / J;
-    A(0, 3) = gain * (1 - r) / J;
-    A(1, 0) = -es.governorKp / W / en.fuelLag;
-    A(1, 1) = -1 / en.fuelLag;
-    A(1, 4) = es.governorKi / en.fuelLag;
-    A(2, 1) = kw / tg;
-    A(2, 2) = -1 / tg;
-    A(3, 0) = aW / T2;
-    A(3, 2) = aNg / T2;
-    A(3, 3) = -1 / T2;
-    A(4, 0) = -1 / W;
-    const Eigen::EigenSolver<Eigen::Matrix<double, 5, 5>> eig(A);
+    // --- the linearised loop about the new equilibrium, measured from the library ---
+    // Oracle: the loop's linear coefficients are finite differences of what the simulation's own
+    // components evaluate at the settled state (getComponentStateDerivative of every engine and
+    // governor state, the drive's hub torque, the rotor's shaft inertia, the load slope on the test
+    // stand), not the engine's equations: the test checks that the closed loop the simulation
+    // integrates (engine states, freewheels, gearing, governor and rotor together) recovers from
+    // the step with the slowest pole of the linear analysis of those measured slopes. It fails
+    // when the torque the hub receives is not the drive torque the engine states produce, when a
+    // state's derivative is not the one integrated, or when the loop is not the linear one near
+    // its equilibrium (checked by breaking it locally: a hub torque 1.5 x the reported drive torque
+    // in TurboshaftDrive::calcForce gives a largest speed change 18 % below the linear one, failing
+    // kExcursionTol; the time constant moves by 6 %, within its 10 %).
+    const double W = 27.0;
+    const Eigen::MatrixXd A = measuredLoopMatrix(sim, m, th2, W);
+    const Eigen::EigenSolver<Eigen::MatrixXd> eig(A);
     double slowest = -1e9; // real part of the slowest pole
     std::printf("[ computed ] linearised loop poles:");
-    for (int i = 0; i < 5; ++i) {
+    for (Eigen::Index i = 0; i < A.rows(); ++i) {
         const auto l = eig.eigenvalues()[i];
         std::printf(" (%.3f%+.3fi)", l.real(), l.imag());
         slowest = std::max(slowest, l.real());
@@ -140,6 +200,21 @@ TEST(Engine, CollectiveStepRecoveryMatchesLinearisedGovernor) {
                 "linearised %.3f s (%+.1f %%)\n", th1 * 180 / rt::kPi, th2 * 180 / rt::kPi, 27 - minW, 100 * (27 - minW) / 27,
                 tauMeasured, tauLin, 100 * (tauMeasured / tauLin - 1));
     EXPECT_GT(27 - minW, 0.01); // it does droop
+    // the excursion itself: the linear loop's response to the step of the load torque the
+    // collective step makes on the test stand at the governed speed (this rotor's torque falls from
+    // 8 to 10 deg: the rotor first overspeeds). A loop gain wrong by a factor shows here before it
+    // shows in the slowest pole.
+    rotorsim::RotorTestOptions ro;
+    ro.tolerance = 1e-7;
+    ro.rotorSpeed = W;
+    ro.collective = th1;
+    const double q1 = rotorsim::runRotorTest(m, ro).torque;
+    ro.collective = th2;
+    const double dQ = rotorsim::runRotorTest(m, ro).torque - q1;
+    const double devLin = linearExcursion(A, dQ, sim.getRotorShaftInertia("main"), 60);
+    std::printf("[ computed ] load step %.1f N m: largest |speed change| linear %.4f rad/s vs simulated %.4f rad/s (%+.1f %%)\n", dQ, devLin,
+                maxDev, 100 * (maxDev / devLin - 1));
+    EXPECT_NEAR(maxDev / devLin, 1, kExcursionTol);
     EXPECT_NEAR(tauMeasured / tauLin, 1, kTimeConstantTol);
     EXPECT_NEAR(sim.getChannel("main_omega_rad_s"), 27.0, 0.01 * 27); // and recovers
 }
