@@ -74,18 +74,66 @@ TEST(PowerBalance, WarnsWhenHubCouplingsOutrunTheStep) {
     EXPECT_TRUE(sim2.getWarnings().empty());
 }
 
-// Smoke test of the shaft-torque breakdown API (regression-grade: no outside
-// oracle): one entry per force element, non-zero on a driven rotor, unknown rotor rejected.
-TEST(PowerBalance, ShaftTorqueBreakdownCoversDrive) {
-    rotorsim::ModelDesc m = rotorsim::loadModel(rt::sourcePath("models/teeter2.xml"));
+// The shaft-torque breakdown against the same torques obtained another way. Each entry of
+// calcShaftTorqueByForce is Simbody's projection of one force element's body forces and mobility
+// forces on the hub's coordinate (J^T F); the drive reports the torque it applies to the hub
+// (rotor/main/drive_torque_N_m, its governor law evaluated by the component) and the blade-element
+// rotor the aerodynamic torque it sums station by station about the shaft
+// (rotor/main/aero_torque_N_m, "the torque the drive supplies": the negative of the torque the air
+// puts on the hub). A sign, a lever arm or an axis wrong in either path shows as a mismatch. Also,
+// for the drive, which acts on the hub coordinate alone, its power is its torque times the rotor
+// speed.
+TEST(PowerBalance, ShaftTorqueBreakdownMatchesTheComponentsTorques) {
+    // the governed articulated UH-60A rotor (blade-element aerodynamics, governor drive), settled
+    rotorsim::ModelDesc m = rotorsim::loadModel(rt::sourcePath("models/uh60a_articulated.xml"));
     rotorsim::Simulation sim(m, rotorsim::SimulationOptions{});
-    sim.advanceTo(0.5);
-    const auto q = sim.calcShaftTorqueByForce(m.rotors.front().name);
-    EXPECT_EQ(q.size(), sim.calcPowerByForce().size());
-    double sum = 0;
-    for (double x : q) sum += std::fabs(x);
-    EXPECT_GT(sum, 0); // the governor drive and aerodynamic torque act on the shaft
+    sim.advanceTo(3.0);
+    const std::string rotor = m.rotors.front().name;
+    const auto q = sim.calcShaftTorqueByForce(rotor);
+    const auto p = sim.calcPowerByForce();
+    ASSERT_EQ(q.size(), p.size());
+    const double drive = sim.getChannel("rotor/" + rotor + "/drive_torque_N_m");
+    const double aero = sim.getChannel("rotor/" + rotor + "/aero_torque_N_m");
+    const double omega = sim.getChannel("rotor/" + rotor + "/omega_rad_s");
+    ASSERT_GT(std::fabs(drive), 1.0);
+    ASSERT_GT(std::fabs(aero), 1.0);
+    // rounding only: both paths sum the same forces in double, in a different order (relative
+    // 1e-9 of the torque covers the sums over the stations' cross products)
+    constexpr double kSameForces = 1e-9;
+    int driveEntries = 0, aeroEntries = 0;
+    for (size_t k = 0; k < q.size(); ++k) {
+        std::printf("element %zu: shaft torque %.6f N m, power %.6f W\n", k, q[k], p[k]);
+        if (std::fabs(q[k] - drive) <= kSameForces * std::fabs(drive)) {
+            ++driveEntries;
+            EXPECT_NEAR(p[k], q[k] * omega, kSameForces * std::fabs(q[k] * omega)) << "the drive acts on the hub coordinate alone";
+        }
+        if (std::fabs(q[k] + aero) <= kSameForces * std::fabs(aero)) ++aeroEntries;
+    }
+    std::printf("drive torque %.6f N m, aerodynamic torque %.6f N m, rotor speed %.4f rad/s\n", drive, aero, omega);
+    EXPECT_EQ(driveEntries, 1) << "one element applies the drive's torque to the hub";
+    EXPECT_EQ(aeroEntries, 1) << "one element applies minus the rotor's aerodynamic torque to the hub";
     EXPECT_THROW(sim.calcShaftTorqueByForce("no_such_rotor"), rotorsim::UsageError);
+}
+
+// simulation/force_power_W (the soak's energy bookkeeping, scripts/soak.sh) sums the forces Simbody
+// accumulated over all elements, body by body (F . V); calcPowerByForce projects each element on
+// the generalized speeds (J^T F . u): the same power two ways. simulation/kinetic_energy_J is
+// calcKineticEnergy.
+TEST(PowerBalance, ForcePowerPropertyIsTheSumOverForceElements) {
+    for (const char* model : {"models/teeter2.xml", "models/uh60a.xml"}) {
+        SCOPED_TRACE(model);
+        rotorsim::Simulation sim(rotorsim::loadModel(rt::sourcePath(model)), rotorsim::SimulationOptions{});
+        sim.advanceTo(0.5);
+        double sum = 0, scale = 0;
+        for (double p : sim.calcPowerByForce()) {
+            sum += p;
+            scale = std::max(scale, std::fabs(p));
+        }
+        ASSERT_GT(scale, 1.0);
+        // rounding of sums in a different order: 1e-9 of the largest term
+        EXPECT_NEAR(sim.getChannel("simulation/force_power_W"), sum, 1e-9 * scale);
+        EXPECT_EQ(sim.getChannel("simulation/kinetic_energy_J"), sim.calcKineticEnergy());
+    }
 }
 
 } // namespace

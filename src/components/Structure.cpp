@@ -48,9 +48,27 @@ public:
         }
         b.at("simulation").output("mass", "kg", "mass of everything that moves",
                                   [this](const State& s) { return m_matter->calcSystemMass(s); }, {false});
+        b.at("simulation").output("kinetic_energy", "J", "kinetic energy of everything that moves",
+                                  [this](const State& s) { return m_matter->calcKineticEnergy(s); }, {false});
+        b.at("simulation").output("force_power", "W", "power of every applied force, torque and gravity: the rate of change of the kinetic energy when no motion is prescribed or constrained",
+                                  [this](const State& s) { return forcePower(s); }, {false});
     }
 
 private:
+    /// Sum over bodies of the applied spatial force dotted with the body's spatial velocity, plus
+    /// the mobility forces times the generalized speeds: the work-energy identity's right side
+    /// (dKE/dt for a tree without constraints or prescribed motion) [W].
+    double forcePower(const State& s) const {
+        const auto& sys = SimTK::MultibodySystem::downcast(m_matter->getSystem());
+        const auto& F = sys.getRigidBodyForces(s, SimTK::Stage::Dynamics);
+        const auto& f = sys.getMobilityForces(s, SimTK::Stage::Dynamics);
+        double p = ~f * s.getU();
+        for (SimTK::MobilizedBodyIndex b(1); b < m_matter->getNumBodies(); ++b) {
+            const SimTK::SpatialVec& V = m_matter->getMobilizedBody(b).getBodyVelocity(s);
+            p += ~F[b][0] * V[0] + ~F[b][1] * V[1];
+        }
+        return p;
+    }
     const MobilizedBody& root() const { return m_matter->getMobilizedBody(m_root); }
     SimTK::Vec3 euler(const State& s) const {
         return root().getBodyRotation(s).convertThreeAxesRotationToThreeAngles(BodyRotationSequence, ZAxis, YAxis, XAxis);
