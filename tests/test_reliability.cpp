@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -279,6 +280,62 @@ TEST(Reliability, EarlierFindings) {
                   R"(<rotor name="main" parent="fuselage" blades="4" direction="ccw"><controls><theta0 value="0.1"/></controls>)", "", 1, "is flown by <flight_controls>"},
          })
         expectContract(c, runMutated(c));
+}
+
+// The linear-model file of `freqresp --model` (issue 14's "line 0"): every error names the file and
+// the line of the value it is about (a syntax error's line from the parser's byte, a field's from
+// its place in the text), exit 1; a model whose response is not finite or zero, exit 2.
+TEST(Reliability, LinearModelFileErrorsNameTheirLine) {
+    const fs::path d = modelsCopy() / "linear";
+    fs::create_directories(d);
+    {
+        std::ofstream csv(d / "sweep.csv");
+        csv << "simulation/time_s,u,y\n";
+        for (int i = 0; i < 200; ++i) csv << i * 0.01 << "," << std::sin(i * 0.37) << "," << std::cos(i * 0.29) << "\n";
+    }
+    struct JsonCase {
+        std::string text;   ///< the file; the error's line is that of the text's first '@' (removed)
+        std::string reason; ///< part of the message
+        int exitCode = 1;
+    };
+    const std::string ss = R"("states": ["x1", "x2"], "controls": ["u"],)";
+    for (const JsonCase& c : {
+             JsonCase{"{\n\"numerator\": [1,\n@ 2,,]\n}", "not JSON: syntax error"},
+             JsonCase{"{\n\"numerator\": [1],\n@\"denominator\": [1, 1e309]\n}", "number overflow"},
+             JsonCase{"{\n\"numerator\": [1],\n@\"denominator\": [1, \"x\"]\n}", "expected a number"},
+             JsonCase{"{\n\"numerator\": [1],\n@\"denominator\": [0, 1]\n}", "non-zero leading coefficient"},
+             JsonCase{"{\n@\"numerator\": [1]\n}", "no 'denominator'"},
+             JsonCase{"{\n\"numerator\": [1], \"denominator\": [1, 1],\n@\"delay_s\": -1\n}", "must not be negative"},
+             JsonCase{"@[1, 2]", "expected a JSON object"},
+             JsonCase{"{\n" + ss + "\n\"A\": [[0, 1],\n@ [-5]],\n\"B\": [[0], [1]]\n}", "row 2 has 1 numbers, expected 2"},
+             JsonCase{"{\n" + ss + "\n\"A\": [[0, 1], [-5, -3]],\n@\"B\": [[0]]\n}", "has 1 rows, expected 2"},
+             JsonCase{"{\n\"states\": [\"x1\",\n@ 7], \"controls\": [\"u\"], \"A\": [[0]], \"B\": [[1]]\n}", "must be a name"},
+             JsonCase{"{\n" + ss + "\n\"A\": [[0, 1], [-5, -3]], \"B\": [[0], [1]],\n\"full_order\": {\"Phi\": [[1, 0], [0, 1]], \"Gamma\": [[0], [1]],\n"
+                      "\"C\": [[1, 0], [0, 1]],\n@\"period_s\": -0.1}\n}", "must be positive"},
+             JsonCase{"{\n" + ss + "\n\"A\": [[0, 1], [-5, -3]], \"B\": [[0], [1]],\n@\"full_order\": {\"Phi\": [[1, 0], [0, 1]],\n\"C\": [[1, 0], [0, 1]]}\n}", "no 'Gamma'"},
+             JsonCase{"{\"numerator\": [0], \"denominator\": [1, 1]}", "response at", 2},
+         }) {
+        std::string text = c.text;
+        const size_t at = text.find('@');
+        const int line = at == std::string::npos ? 0 : int(std::count(text.begin(), text.begin() + long(at), '\n')) + 1;
+        if (at != std::string::npos) text.erase(at, 1);
+        SCOPED_TRACE(text);
+        std::ofstream(d / "model.json", std::ios::trunc) << text;
+        const auto r = rt::runCommand(std::string(ROTORSIM_CLI) + " freqresp '" + (d / "sweep.csv").string() + "' --input u --output y --out '" +
+                                      (d / "out").string() + "' --model '" + (d / "model.json").string() + "' --model-output x1");
+        EXPECT_EQ(r.exitCode, c.exitCode) << r.out;
+        EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
+        EXPECT_NE(r.out.find(c.reason), std::string::npos) << r.out;
+        if (c.exitCode == 1) {
+            const std::string where = (d / "model.json").string() + ":" + std::to_string(line) + ":";
+            EXPECT_NE(r.out.find(where), std::string::npos) << "expected " << where << " in " << r.out;
+        }
+    }
+    // a device as the model file: refused at once, line 1
+    const auto r = rt::runCommand(std::string(ROTORSIM_CLI) + " freqresp '" + (d / "sweep.csv").string() + "' --input u --output y --out '" +
+                                  (d / "out").string() + "' --model /dev/zero");
+    EXPECT_EQ(r.exitCode, 1) << r.out;
+    EXPECT_NE(r.out.find("/dev/zero:1: "), std::string::npos) << r.out;
 }
 
 // The C++-built model: checkModel catches a pin with a zero axis; the free-root message for a slider.

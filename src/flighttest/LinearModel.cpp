@@ -2,13 +2,17 @@
 // transfer function or the state space of `rotorsim linearize --json`, evaluated at s = j 2 pi f
 // [Tischler & Remple, "Aircraft and Rotorcraft System Identification", 2nd ed. 2012: transfer-function
 // and state-space model identification, where a model's response is overlaid on the identified one].
+#include "model/Table.h"
 #include "rotorsim/Error.h"
 #include "rotorsim/FrequencyResponse.h"
 
 #include <Eigen/Dense>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 
 namespace rotorsim {
@@ -17,85 +21,227 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 using nlohmann::json;
 
-std::vector<double> numbers(const std::string& path, const json& j, const std::string& key) {
-    if (!j.is_array()) throw ModelError(path, 0, "", "'" + key + "' must be a list of numbers");
-    std::vector<double> v;
-    for (const auto& x : j) {
-        if (!x.is_number()) throw ModelError(path, 0, "", "'" + key + "' must be a list of numbers");
-        v.push_back(x.get<double>());
+/// The file's text and name: every error names the file and the line of the value it is about.
+struct Source {
+    std::string path, text;
+};
+/// The keys (objects) and 0-based indices (arrays, written "[i]") from the document to a value.
+using JsonPath = std::vector<std::string>;
+
+/// Bounds of what the evaluation does per frequency (an LU of the state matrix).
+constexpr size_t kMaxStates = 1000;
+
+int lineAt(const std::string& text, size_t offset) {
+    return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(std::min(offset, text.size())), '\n'));
+}
+
+size_t skipSpace(const std::string& t, size_t p) {
+    while (p < t.size() && std::isspace(static_cast<unsigned char>(t[p]))) ++p;
+    return p;
+}
+
+/// After the value starting at \p p (the text is valid JSON: nlohmann parsed it).
+size_t skipValue(const std::string& t, size_t p) {
+    int depth = 0;
+    for (bool inString = false; p < t.size(); ++p) {
+        const char c = t[p];
+        if (inString) {
+            if (c == '\\') ++p;
+            else if (c == '"') inString = false;
+            if (!inString && depth == 0) return p + 1;
+            continue;
+        }
+        if (c == '"') inString = true;
+        else if (c == '[' || c == '{') ++depth;
+        else if (c == ']' || c == '}') {
+            if (depth == 0) return p; // the end of a scalar at the end of its container
+            if (--depth == 0) return p + 1;
+        } else if (depth == 0 && (c == ',' || std::isspace(static_cast<unsigned char>(c)))) return p;
     }
+    return p;
+}
+
+/// The start of the member \p step of the container at \p p (the last of equal keys, as nlohmann
+/// keeps it), or npos.
+size_t child(const std::string& t, size_t p, const std::string& step) {
+    if (p >= t.size() || (t[p] != '{' && t[p] != '[')) return std::string::npos;
+    const bool array = t[p] == '[';
+    const long want = array && step.size() > 2 && step.front() == '[' ? std::atol(step.c_str() + 1) : -1;
+    size_t found = std::string::npos;
+    p = skipSpace(t, p + 1);
+    for (long i = 0; p < t.size() && t[p] != ']' && t[p] != '}'; ++i) {
+        bool match = array && i == want;
+        if (!array) {
+            const size_t keyEnd = skipValue(t, p);
+            match = keyEnd >= p + 2 && t.compare(p + 1, keyEnd - p - 2, step) == 0;
+            p = skipSpace(t, skipSpace(t, keyEnd) + 1); // past the ':'
+        }
+        if (match) found = p;
+        p = skipSpace(t, skipValue(t, p));
+        if (p < t.size() && t[p] == ',') p = skipSpace(t, p + 1);
+    }
+    return found;
+}
+
+/// The line of the value at \p at (of the deepest step found).
+int lineOf(const Source& s, const JsonPath& at) {
+    size_t p = skipSpace(s.text, 0);
+    for (const auto& step : at) {
+        const size_t c = child(s.text, p, step);
+        if (c == std::string::npos) break;
+        p = c;
+    }
+    return lineAt(s.text, p);
+}
+
+[[noreturn]] void fail(const Source& s, const JsonPath& at, const std::string& why) {
+    std::string name;
+    for (const auto& step : at) name += step.front() == '[' ? step : (name.empty() ? "" : "/") + step;
+    throw ModelError(s.path, lineOf(s, at), name, why);
+}
+
+JsonPath operator+(JsonPath p, const std::string& step) {
+    p.push_back(step);
+    return p;
+}
+std::string item(size_t i) { return "[" + std::to_string(i) + "]"; }
+
+const json& member(const Source& s, const json& j, const JsonPath& at, const std::string& key) {
+    if (!j.contains(key)) fail(s, at, "no '" + key + "'");
+    return j[key];
+}
+
+double finite(const Source& s, const json& x, const JsonPath& at) {
+    if (!x.is_number()) fail(s, at, "expected a number, got " + x.dump().substr(0, 40));
+    const double v = x.get<double>();
+    if (!std::isfinite(v) || std::fabs(v) > 1e300) fail(s, at, "is not a finite number within +-1e300");
     return v;
 }
 
-std::vector<std::vector<double>> matrix(const std::string& path, const json& j, const std::string& key, size_t cols) {
-    if (!j.contains(key) || !j[key].is_array()) throw ModelError(path, 0, "", "'" + key + "' must be a list of rows (lists of numbers)");
-    std::vector<std::vector<double>> m;
-    for (const auto& row : j[key]) {
-        m.push_back(numbers(path, row, key));
-        if (m.back().size() != cols)
-            throw ModelError(path, 0, "", "'" + key + "' row " + std::to_string(m.size()) + " has " + std::to_string(m.back().size()) + " numbers, expected " + std::to_string(cols));
-    }
-    return m;
+std::vector<double> numbers(const Source& s, const json& j, const JsonPath& at) {
+    if (!j.is_array()) fail(s, at, "must be a list of numbers");
+    std::vector<double> v;
+    for (size_t i = 0; i < j.size(); ++i) v.push_back(finite(s, j[i], at + item(i)));
+    return v;
 }
 
-size_t indexOf(const std::string& path, const json& names, const std::string& key, const std::string& name) {
-    if (!names.is_array()) throw ModelError(path, 0, "", "'" + key + "' must be a list of names");
+/// The list of rows \p key of \p j: \p rows rows of \p cols numbers.
+std::vector<std::vector<double>> matrix(const Source& s, const json& j, const JsonPath& at, size_t rows, size_t cols) {
+    const json& m = member(s, j, JsonPath(at.begin(), at.end() - 1), at.back());
+    if (!m.is_array()) fail(s, at, "must be a list of rows (lists of numbers)");
+    if (m.size() != rows) fail(s, at, "has " + std::to_string(m.size()) + " rows, expected " + std::to_string(rows));
+    std::vector<std::vector<double>> out;
+    for (size_t i = 0; i < m.size(); ++i) {
+        out.push_back(numbers(s, m[i], at + item(i)));
+        if (out.back().size() != cols)
+            fail(s, at + item(i), "row " + std::to_string(i + 1) + " has " + std::to_string(out.back().size()) + " numbers, expected " + std::to_string(cols));
+    }
+    return out;
+}
+
+std::vector<std::string> names(const Source& s, const json& j, const JsonPath& at) {
+    const json& v = member(s, j, JsonPath(at.begin(), at.end() - 1), at.back());
+    if (!v.is_array()) fail(s, at, "must be a list of names");
+    if (v.size() > kMaxStates) fail(s, at, "more than " + std::to_string(kMaxStates) + " names");
+    std::vector<std::string> out;
+    for (size_t i = 0; i < v.size(); ++i) {
+        if (!v[i].is_string()) fail(s, at + item(i), "must be a name (a string)");
+        out.push_back(v[i].get<std::string>());
+    }
+    return out;
+}
+
+size_t indexOf(const Source& s, const std::vector<std::string>& names, const std::string& key, const std::string& name) {
     std::string all;
     for (size_t i = 0; i < names.size(); ++i) {
-        if (names[i].is_string() && names[i].get<std::string>() == name) return i;
-        all += (all.empty() ? "" : ", ") + names[i].dump();
+        if (names[i] == name) return i;
+        all += (all.empty() ? "" : ", ") + names[i];
     }
-    throw UsageError(path + ": no '" + name + "' in " + key + " (" + all + ")");
+    throw UsageError(s.path + ": no '" + name + "' in " + key + " (" + all + ")");
 }
 
 /// The state space's column of B for \p input and row of C (or the state) for \p output.
-void readStateSpace(const std::string& path, const json& j, const std::string& input, const std::string& output, LinearModel& m) {
-    const size_t n = j.at("states").size(), nu = j.at("controls").size();
-    m.A = matrix(path, j, "A", n);
-    const auto B = matrix(path, j, "B", nu);
-    if (m.A.size() != n || B.size() != n) throw ModelError(path, 0, "", "A and B need one row per state (" + std::to_string(n) + ")");
-    const size_t iu = indexOf(path, j["controls"], "controls", input);
+void readStateSpace(const Source& s, const json& j, const std::string& input, const std::string& output, LinearModel& m) {
+    const auto states = names(s, j, {"states"}), controls = names(s, j, {"controls"});
+    const size_t n = states.size(), nu = controls.size();
+    m.A = matrix(s, j, {"A"}, n, n);
+    const auto B = matrix(s, j, {"B"}, n, nu);
+    const size_t iu = indexOf(s, controls, "controls", input);
     for (const auto& row : B) m.b.push_back(row[iu]);
     if (j.contains("outputs") && j.contains("C")) {
-        const size_t iy = indexOf(path, j["outputs"], "outputs", output);
-        const auto C = matrix(path, j, "C", n);
-        m.c = C.at(iy);
-        if (j.contains("D")) m.d = matrix(path, j, "D", nu).at(iy).at(iu);
+        const auto outputs = names(s, j, {"outputs"});
+        const size_t iy = indexOf(s, outputs, "outputs", output);
+        m.c = matrix(s, j, {"C"}, outputs.size(), n).at(iy);
+        if (j.contains("D")) m.d = matrix(s, j, {"D"}, outputs.size(), nu).at(iy).at(iu);
     } else {
         m.c.assign(n, 0.0);
-        m.c[indexOf(path, j["states"], "states", output)] = 1;
+        m.c[indexOf(s, states, "states", output)] = 1;
     }
     m.description = "state space: " + output + " / " + input;
 }
-/// The sampled full-order model: Phi, the Gamma column of \p input (a blade angle of "controls",
-/// or a pilot's control of "control_properties" through the gearing), the C row of \p output.
-void readFullOrder(const std::string& path, const json& j, const std::string& input, const std::string& output, LinearModel& m) {
-    const json& f = j.at("full_order");
-    const size_t nc = j.at("controls").size();
-    m.A = matrix(path, f, "Phi", f.at("Phi").size());
-    const size_t n = m.A.size();
-    const auto G = matrix(path, f, "Gamma", nc), C = matrix(path, f, "C", n);
-    if (G.size() != n || C.size() != j.at("states").size()) throw ModelError(path, 0, "", "full_order: Gamma needs a row per state, C a row per rigid-body state");
-    std::vector<double> weights(nc, 0.0); // d(blade angle k)/d(input)
-    bool property = false;
-    if (j.contains("control_properties"))
-        for (const auto& p : j["control_properties"]) property = property || (p.is_string() && p.get<std::string>() == input);
-    if (property) {
-        const size_t ip = indexOf(path, j["control_properties"], "control_properties", input);
-        const auto gear = matrix(path, j, "gearing", j["control_properties"].size());
-        for (size_t k = 0; k < nc; ++k) weights[k] = gear.at(k).at(ip);
+
+/// d(blade angle k)/d(input): 1 for a blade angle of "controls", or a pilot's control of
+/// "control_properties" through the "gearing".
+std::vector<double> inputWeights(const Source& s, const json& j, const std::vector<std::string>& controls, const std::string& input) {
+    std::vector<double> weights(controls.size(), 0.0);
+    const auto props = j.contains("control_properties") ? names(s, j, {"control_properties"}) : std::vector<std::string>{};
+    if (std::find(props.begin(), props.end(), input) != props.end()) {
+        const size_t ip = indexOf(s, props, "control_properties", input);
+        const auto gear = matrix(s, j, {"gearing"}, controls.size(), props.size());
+        for (size_t k = 0; k < controls.size(); ++k) weights[k] = gear[k][ip];
     } else {
-        weights[indexOf(path, j["controls"], "controls", input)] = 1;
+        weights[indexOf(s, controls, "controls", input)] = 1;
     }
+    return weights;
+}
+
+/// The sampled full-order model: Phi, the Gamma column of \p input, the C row of \p output.
+void readFullOrder(const Source& s, const json& j, const std::string& input, const std::string& output, LinearModel& m) {
+    const json& f = j["full_order"];
+    const JsonPath at{"full_order"};
+    if (!f.is_object()) fail(s, at, "must be an object (Phi, Gamma, C, period_s)");
+    const auto states = names(s, j, {"states"}), controls = names(s, j, {"controls"});
+    const json& phi = member(s, f, at, "Phi");
+    const size_t n = phi.is_array() ? phi.size() : 0;
+    if (n > kMaxStates) fail(s, at + "Phi", "more than " + std::to_string(kMaxStates) + " states");
+    m.A = matrix(s, f, at + "Phi", n, n);
+    const auto G = matrix(s, f, at + "Gamma", n, controls.size()), C = matrix(s, f, at + "C", states.size(), n);
+    const auto weights = inputWeights(s, j, controls, input);
     m.b.assign(n, 0.0);
     for (size_t i = 0; i < n; ++i)
-        for (size_t k = 0; k < nc; ++k) m.b[i] += G[i][k] * weights[k];
-    m.c = C.at(indexOf(path, j["states"], "states", output));
-    m.periodS = f.at("period_s").get<double>();
-    if (!(m.periodS > 0)) throw ModelError(path, 0, "", "full_order: period_s must be positive");
+        for (size_t k = 0; k < controls.size(); ++k) m.b[i] += G[i][k] * weights[k];
+    m.c = C[indexOf(s, states, "states", output)];
+    m.periodS = finite(s, member(s, f, at, "period_s"), at + "period_s");
+    if (!(m.periodS > 0)) fail(s, at + "period_s", "must be positive");
     m.description = "full-order sampled model: " + output + " / " + input;
 }
 
+/// The parsed document; a syntax error at its line (nlohmann gives the byte), a number beyond
+/// double's range at the line of its text.
+json parseSource(const Source& s) {
+    try {
+        return json::parse(s.text);
+    } catch (const json::parse_error& e) {
+        std::string why = e.what();
+        const size_t col = why.find("column ");
+        if (col != std::string::npos && why.find(": ", col) != std::string::npos) why = why.substr(why.find(": ", col) + 2);
+        throw ModelError(s.path, lineAt(s.text, e.byte > 0 ? e.byte - 1 : 0), "", "not JSON: " + why);
+    } catch (const json::exception& e) {
+        std::string why = e.what();
+        const size_t q = why.find('\'');
+        const size_t at = q == std::string::npos ? 0 : s.text.find(why.substr(q + 1, why.rfind('\'') - q - 1));
+        throw ModelError(s.path, lineAt(s.text, at == std::string::npos ? 0 : at), "", "not JSON: " + why.substr(why.find(']') + 2));
+    }
+}
+
+void readTransferFunction(const Source& s, const json& j, LinearModel& m) {
+    m.numerator = numbers(s, j["numerator"], {"numerator"});
+    m.denominator = numbers(s, member(s, j, {"numerator"}, "denominator"), {"denominator"});
+    if (m.numerator.empty()) fail(s, {"numerator"}, "a transfer function needs a non-empty numerator");
+    if (m.denominator.empty() || m.denominator.front() == 0)
+        fail(s, {"denominator"}, "a transfer function needs a denominator with a non-zero leading coefficient");
+    m.description = "transfer function";
+}
 /// Phi, b, c at z: c (zI - Phi)^-1 b, with the zero-order hold's lag taken out.
 std::complex<double> evaluateSampled(const LinearModel& m, double f) {
     const double wT = 2 * kPi * f * m.periodS;
@@ -116,28 +262,20 @@ std::complex<double> evaluateSampled(const LinearModel& m, double f) {
 } // namespace
 
 LinearModel loadLinearModel(const std::string& path, const std::string& input, const std::string& output) {
-    std::ifstream in(path);
-    if (!in) throw ModelError(path, 0, "", "cannot open the linear-model file");
-    json j;
-    try {
-        j = json::parse(in);
-    } catch (const json::exception& e) {
-        throw ModelError(path, 0, "", std::string("not JSON: ") + e.what());
-    }
+    const Source s{path, readBoundedFile(path, kMaxModelFileBytes, "linear-model file")};
+    const json j = parseSource(s);
+    if (!j.is_object()) fail(s, {}, "expected a JSON object: a transfer function (numerator, denominator) or a state space (states, controls, A, B)");
     LinearModel m;
-    m.delayS = j.value("delay_s", 0.0);
+    if (j.contains("delay_s")) m.delayS = finite(s, j["delay_s"], {"delay_s"});
+    if (!(m.delayS >= 0)) fail(s, {"delay_s"}, "must not be negative");
     if (j.contains("numerator")) {
-        m.numerator = numbers(path, j["numerator"], "numerator");
-        m.denominator = numbers(path, j.at("denominator"), "denominator");
-        if (m.numerator.empty() || m.denominator.empty() || m.denominator.front() == 0)
-            throw ModelError(path, 0, "", "a transfer function needs a numerator and a denominator with a non-zero leading coefficient");
-        m.description = "transfer function";
+        readTransferFunction(s, j, m);
         return m;
     }
     if (!j.contains("A") || !j.contains("states") || !j.contains("controls"))
-        throw ModelError(path, 0, "", "expected a transfer function (numerator, denominator) or a state space (states, controls, A, B)");
-    if (j.contains("full_order")) readFullOrder(path, j, input, output, m);
-    else readStateSpace(path, j, input, output, m);
+        fail(s, {}, "expected a transfer function (numerator, denominator) or a state space (states, controls, A, B)");
+    if (j.contains("full_order")) readFullOrder(s, j, input, output, m);
+    else readStateSpace(s, j, input, output, m);
     return m;
 }
 
@@ -171,6 +309,9 @@ ModelComparison compareWithModel(const FrequencyResponse& r, const LinearModel& 
     std::vector<double> wrapped;
     for (double f : r.frequencyHz) {
         const auto h = evaluateLinearModel(m, f);
+        if (!std::isfinite(std::abs(h)) || std::abs(h) == 0)
+            throw UsageError("the linear model's response at " + std::to_string(f) + " Hz is " + (std::abs(h) == 0 ? "zero" : "not finite") +
+                             " (a pole or a zero on the imaginary axis, or coefficients beyond double's range)");
         c.magnitudeDb.push_back(20 * std::log10(std::abs(h)));
         wrapped.push_back(std::arg(h) * 180 / kPi);
     }
