@@ -134,6 +134,36 @@ double linearExcursion(const Eigen::MatrixXd& A, double dQ, double J, double spa
     return droop;
 }
 
+/// The recovery is a damped oscillation; its envelope decays as exp(Re(lambda) t) of the slowest
+/// pole: the time constant of a fit of log |e| at the successive extrema after the first one
+/// (0 when there are fewer than 4).
+double recoveryTimeConstant(const std::vector<double>& t, const std::vector<double>& e) {
+    std::vector<double> tp, ep;
+    for (size_t i = 1; i + 1 < e.size(); ++i)
+        if ((std::fabs(e[i]) > std::fabs(e[i - 1]) && std::fabs(e[i]) >= std::fabs(e[i + 1])) && std::fabs(e[i]) > 1e-6) {
+            if (!tp.empty() && t[i] - tp.back() < 0.5) continue; // one extremum per half cycle
+            tp.push_back(t[i]);
+            ep.push_back(std::log(std::fabs(e[i])));
+        }
+    if (tp.size() < 4) return 0;
+    double sx = 0, sy = 0, sxx = 0, sxy = 0;
+    const size_t first = 1, last = std::min<size_t>(tp.size(), 6);
+    const double n = double(last - first);
+    for (size_t i = first; i < last; ++i) { sx += tp[i]; sy += ep[i]; sxx += tp[i] * tp[i]; sxy += tp[i] * ep[i]; }
+    return -1 / ((n * sxy - sx * sy) / (n * sxx - sx * sx));
+}
+
+/// The load-torque step [N m] the collective step th1 -> th2 makes on the test stand at speed W.
+double standLoadStep(const rotorsim::ModelDesc& m, double th1, double th2, double W) {
+    rotorsim::RotorTestOptions ro;
+    ro.tolerance = 1e-7;
+    ro.rotorSpeed = W;
+    ro.collective = th1;
+    const double q1 = rotorsim::runRotorTest(m, ro).torque;
+    ro.collective = th2;
+    return rotorsim::runRotorTest(m, ro).torque - q1;
+}
+
 TEST(Engine, CollectiveStepRecoveryMatchesLinearisedGovernor) {
     auto m = stand();
     m.rotors[0].engines.startRunning = true;
@@ -180,22 +210,8 @@ TEST(Engine, CollectiveStepRecoveryMatchesLinearisedGovernor) {
     std::printf("\n");
     ASSERT_LT(slowest, 0) << "the linearised loop must be stable";
     const double tauLin = -1 / slowest;
-    // measured: the recovery is a damped oscillation; its envelope decays as exp(Re(lambda) t) of the
-    // slowest pole. Fit log |e| at the successive extrema after the first one.
-    std::vector<double> tp, ep;
-    for (size_t i = 1; i + 1 < e.size(); ++i)
-        if ((std::fabs(e[i]) > std::fabs(e[i - 1]) && std::fabs(e[i]) >= std::fabs(e[i + 1])) && std::fabs(e[i]) > 1e-6) {
-            if (!tp.empty() && t[i] - tp.back() < 0.5) continue; // one extremum per half cycle
-            tp.push_back(t[i]);
-            ep.push_back(std::log(std::fabs(e[i])));
-        }
-    ASSERT_GE(tp.size(), 4u);
-    double sx = 0, sy = 0, sxx = 0, sxy = 0;
-    const size_t first = 1, last = std::min<size_t>(tp.size(), 6);
-    const double n = double(last - first);
-    for (size_t i = first; i < last; ++i) { sx += tp[i]; sy += ep[i]; sxx += tp[i] * tp[i]; sxy += tp[i] * ep[i]; }
-    const double slope = (n * sxy - sx * sy) / (n * sxx - sx * sx);
-    const double tauMeasured = -1 / slope;
+    const double tauMeasured = recoveryTimeConstant(t, e);
+    ASSERT_GT(tauMeasured, 0);
     std::printf("[ measured ] collective step %.0f -> %.0f deg: droop %.3f rad/s (%.2f %%), recovery time constant %.3f s vs "
                 "linearised %.3f s (%+.1f %%)\n", th1 * 180 / rt::kPi, th2 * 180 / rt::kPi, 27 - minW, 100 * (27 - minW) / 27,
                 tauMeasured, tauLin, 100 * (tauMeasured / tauLin - 1));
@@ -204,13 +220,7 @@ TEST(Engine, CollectiveStepRecoveryMatchesLinearisedGovernor) {
     // collective step makes on the test stand at the governed speed (this rotor's torque falls from
     // 8 to 10 deg: the rotor first overspeeds). A loop gain wrong by a factor shows here before it
     // shows in the slowest pole.
-    rotorsim::RotorTestOptions ro;
-    ro.tolerance = 1e-7;
-    ro.rotorSpeed = W;
-    ro.collective = th1;
-    const double q1 = rotorsim::runRotorTest(m, ro).torque;
-    ro.collective = th2;
-    const double dQ = rotorsim::runRotorTest(m, ro).torque - q1;
+    const double dQ = standLoadStep(m, th1, th2, W);
     const double devLin = linearExcursion(A, dQ, sim.getRotorShaftInertia("main"), 60);
     std::printf("[ computed ] load step %.1f N m: largest |speed change| linear %.4f rad/s vs simulated %.4f rad/s (%+.1f %%)\n", dQ, devLin,
                 maxDev, 100 * (maxDev / devLin - 1));
