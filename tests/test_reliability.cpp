@@ -217,7 +217,11 @@ TEST(Reliability, CommandLineAndFilesAreChecked) {
                          Cli{"run '" + model + "' --duration 0.01 --out /dev/full", "cannot write output file '/dev/full'", 2},
                          Cli{"run '" + model + "' --duration 0.01 --out ''", "--out needs a file name", 2},
                          Cli{"run /dev/zero --duration 0.01 --out /dev/null", "not a regular file", 1},
-                         Cli{"run /tmp --duration 0.01 --out /dev/null", "is a directory", 1}}) {
+                         Cli{"run /tmp --duration 0.01 --out /dev/null", "is a directory", 1},
+                         // the command-line parser's own errors: one line too (found by scripts/sweepfuzz.py)
+                         Cli{"run '" + model + "' --dt abc --out /dev/null", "Could not convert: --dt = abc", 2},
+                         Cli{"run '" + model + "' --duration 1 --duration 2 --out /dev/null", "--duration", 2},
+                         Cli{"rotor '" + model + "' --rpm", "--rpm", 2}}) {
         SCOPED_TRACE(c.args);
         const auto r = rt::runCommand(cli + " " + c.args);
         EXPECT_EQ(r.exitCode, c.exitCode) << r.out;

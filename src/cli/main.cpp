@@ -534,8 +534,10 @@ int main(int argc, char** argv) {
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
-        const int rc = app.exit(e);
-        return rc == 0 ? 0 : 2;
+        if (e.get_exit_code() == 0) return app.exit(e); // --help: the help text, exit 0
+        // one line, as every other error (CLI11's own adds a second "Run with --help" line)
+        std::cerr << "rotorsim: error: " << rotorsim::oneLine(e.what()) << " (--help lists the options)\n";
+        return 2;
     }
     return withExitCodes([&] {
         CLI::App* sc = app.get_subcommands().front();
