@@ -239,6 +239,32 @@ TEST(Reliability, CommandLineAndFilesAreChecked) {
     fs::remove(fifo);
 }
 
+// Found by scripts/sweepfuzz.py: the batch files are read bounded (/dev/zero hung `batch` and
+// `batch-gen`), batch-gen's seed is range-checked (CLI11 wrapped -1 to 2^64 - 1 and saturated an
+// overflow, exit 0), an echoed option value is short (%g, not 300 digits).
+TEST(Reliability, BatchFilesSeedsAndEchoedOptions) {
+    const std::string cli = "timeout 20 " + std::string(ROTORSIM_CLI);
+    const std::string spec = rt::sourcePath("examples/batch/bo105_envelope.json"), out = (modelsCopy() / "cases.csv").string();
+    struct Cli {
+        std::string args, reason;
+        int exitCode;
+    };
+    for (const Cli& c : {Cli{"batch /dev/zero --out '" + (modelsCopy() / "b").string() + "'", "/dev/zero:1: is not a regular file", 1},
+                         Cli{"batch-gen /dev/zero --seed 1 --out '" + out + "'", "/dev/zero:1: is not a regular file", 1},
+                         Cli{"batch-gen '" + spec + "' --seed -1 --out '" + out + "'", "--seed must be an integer", 2},
+                         Cli{"batch-gen '" + spec + "' --seed 18446744073709551616 --out '" + out + "'", "--seed must be an integer", 2},
+                         Cli{"trim '" + rt::sourcePath("models/bo105.xml") + "' --turn-rate-dps 1e300", "got 1e+300", 2}}) {
+        SCOPED_TRACE(c.args);
+        const auto r = rt::runCommand(cli + " " + c.args);
+        EXPECT_EQ(r.exitCode, c.exitCode) << r.out;
+        EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
+        EXPECT_NE(r.out.find(c.reason), std::string::npos) << r.out;
+        EXPECT_LT(r.out.size(), 200u) << r.out;
+    }
+    const auto r = rt::runCommand(cli + " batch-gen '" + spec + "' --seed 18446744073709551615 --out '" + out + "'");
+    EXPECT_EQ(r.exitCode, 0) << r.out; // the largest seed is one
+}
+
 // Finding 10: API misuse throws UsageError.
 TEST(Reliability, ApiMisuseThrowsUsageError) {
     rotorsim::Simulation sim(rotorsim::loadModel(rt::sourcePath("models/bo105.xml")));

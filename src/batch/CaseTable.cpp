@@ -95,11 +95,7 @@ CaseTable parseCaseTable(const std::string& text, const std::string& file) {
 }
 
 CaseTable readCaseTable(const std::string& path) {
-    std::ifstream f(path, std::ios::binary);
-    if (!f) throw rotorsim::UsageError(path + ": cannot read the case table");
-    std::ostringstream s;
-    s << f.rdbuf();
-    return parseCaseTable(s.str(), path);
+    return parseCaseTable(readBoundedText(path, 64u << 20, "case table"), path); // 64 MiB: a CSV table's limit
 }
 
 } // namespace batch

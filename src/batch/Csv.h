@@ -18,6 +18,11 @@ struct CsvRow {
 std::vector<CsvRow> parseCsv(const std::string& text, const std::string& sourceName);
 /// \p s as one CSV field (quoted when it must be).
 std::string csvField(const std::string& s);
+/// The whole text of a regular file of at most \p maxBytes (a case table, a spec), read once: a
+/// directory, a device (/dev/zero), a FIFO or a larger file is a ModelError "PATH:1: reason",
+/// nothing blocks or reads without bound (as the model reader's files, docs/model-format.md
+/// "Limits"); a file that cannot be opened is a UsageError.
+std::string readBoundedText(const std::string& path, size_t maxBytes, const std::string& what);
 /// A number as the batch tables write it: %.10g ("nan", "inf", "-inf" for the non-finite).
 std::string fmtValue(double v);
 

@@ -2,6 +2,7 @@
 #include "cli/BatchCommands.h"
 
 #include "batch/BatchGen.h"
+#include "batch/Csv.h"
 #include "batch/CaseRun.h"
 #include "batch/CaseTable.h"
 #include "batch/Journal.h"
@@ -11,7 +12,9 @@
 #include "rotorsim/Error.h"
 #include "rotorsim/plugin/Plugin.h"
 
+#include <cerrno>
 #include <chrono>
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -123,7 +126,7 @@ CLI::App* addBatchCommand(CLI::App& app, BatchArgs& a) {
 CLI::App* addBatchGenCommand(CLI::App& app, BatchArgs& a) {
     auto* c = app.add_subcommand("batch-gen", "write a case table from a spec of constants, grids and seeded distributions (docs/batch.md)");
     c->add_option("spec", a.spec, "spec file (JSON)")->required();
-    c->add_option("--seed", a.seed, "seed of the random draws (std::mt19937_64)")->required();
+    c->add_option("--seed", a.seedText, "seed of the random draws (std::mt19937_64): an integer 0 .. 18446744073709551615")->required();
     c->add_option("--out", a.out, "case table to write (CSV)")->required();
     return c;
 }
@@ -165,12 +168,18 @@ int cmdBatch(const BatchArgs& a) {
     return batch::stopParallel(p, code);
 }
 
+/// A decimal integer 0 .. 2^64 - 1, refused beyond (CLI11 wraps "-1" and saturates an overflow).
+static std::uint64_t parseSeed(const std::string& text) {
+    errno = 0;
+    char* end = nullptr;
+    const unsigned long long v = std::strtoull(text.c_str(), &end, 10);
+    if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos || errno == ERANGE || *end)
+        throw UsageError("--seed must be an integer 0 .. 18446744073709551615, got '" + text.substr(0, 40) + "'");
+    return v;
+}
+
 int cmdBatchGen(const BatchArgs& a) {
-    std::ifstream f(a.spec);
-    if (!f) throw UsageError(a.spec + ": cannot read the spec");
-    std::ostringstream s;
-    s << f.rdbuf();
-    const std::string table = batch::generateCases(s.str(), a.spec, a.seed);
+    const std::string table = batch::generateCases(batch::readBoundedText(a.spec, 16u << 20, "spec"), a.spec, parseSeed(a.seedText)); // 16 MiB: a model file's limit
     std::ofstream o(a.out, std::ios::binary);
     o << table;
     if (!o) throw UsageError("--out " + a.out + ": cannot write");

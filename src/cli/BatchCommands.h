@@ -13,7 +13,7 @@ struct BatchArgs {
     std::vector<std::string> plugins;
     std::string plotX, plotY, plotOut; ///< batch-plot
     bool hist = false;
-    std::uint64_t seed = 0;
+    std::string seedText; ///< batch-gen --seed, checked by parseSeed
     bool resume = false;
 };
 

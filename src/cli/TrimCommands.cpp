@@ -106,7 +106,7 @@ std::vector<double> parseSpeeds(const std::string& s) {
 
 void checkTrimRequest(const rotorsim::TrimRequest& q, const std::function<std::string(const char*)>& name, bool modelAltitude) {
     auto check = [&](const char* opt, double v, bool ok, const char* what) {
-        if (!ok) throw UsageError(name(opt) + " must be " + what + ", got " + std::to_string(v));
+        if (!ok) throw UsageError(name(opt) + " must be " + what + ", got " + numText(v));
     };
     check("speed-kt", q.speedKt, std::isfinite(q.speedKt) && q.speedKt >= 0 && q.speedKt < 400, "an airspeed in knots in [0, 400)");
     check("gamma-deg", q.gammaDeg, std::isnan(q.gammaDeg) ? std::isfinite(q.climbFpm) : std::fabs(q.gammaDeg) < 60, "a flight-path angle within +-60 deg");

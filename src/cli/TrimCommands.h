@@ -5,12 +5,20 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include <cstdio>
 #include <functional>
 
 #include <string>
 #include <vector>
 
 namespace cli {
+
+/// A number as an error message echoes it: %.6g (std::to_string writes 1e300 with 300 digits).
+inline std::string numText(double v) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.6g", v);
+    return b;
+}
 
 struct TrimArgs {
     std::string model, speeds, out;

@@ -295,7 +295,7 @@ void addStandOptions(CLI::App* c, StandArgs& a, Common& o) {
 
 void checkStandNumbers(CLI::App* sc, const StandArgs& a) {
     auto check = [&](const char* opt, double v, bool ok, const char* what) {
-        if (sc->count(opt) && !(std::isfinite(v) && ok)) throw UsageError(std::string(opt) + " must be " + what + ", got " + std::to_string(v));
+        if (sc->count(opt) && !(std::isfinite(v) && ok)) throw UsageError(std::string(opt) + " must be " + what + ", got " + cli::numText(v));
     };
     check("--collective-deg", a.collDeg, true, "a finite angle");
     check("--cyclic-s-deg", a.cycSDeg, true, "a finite angle");
@@ -440,7 +440,7 @@ int cmdLiftoff(const Common& o) {
 void checkNumbers(CLI::App* sc, const Common& o) {
     auto check = [&](const char* opt, double v, bool ok, const char* what) {
         if (sc->get_option_no_throw(opt) && sc->count(opt) && !(std::isfinite(v) && ok))
-            throw UsageError(std::string(opt) + " must be " + what + ", got " + std::to_string(v));
+            throw UsageError(std::string(opt) + " must be " + what + ", got " + cli::numText(v));
     };
     check("--dt", o.dt, o.dt > 0, "a positive step [s]");
     check("--duration", o.duration, o.duration > 0, "a positive time [s]");
