@@ -17,6 +17,8 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <utility>
+#include <vector>
 #include <sys/stat.h>
 
 namespace fs = std::filesystem;
@@ -263,6 +265,33 @@ TEST(Reliability, BatchFilesSeedsAndEchoedOptions) {
     }
     const auto r = rt::runCommand(cli + " batch-gen '" + spec + "' --seed 18446744073709551615 --out '" + out + "'");
     EXPECT_EQ(r.exitCode, 0) << r.out; // the largest seed is one
+}
+
+// The batch-gen spec's errors name its line too (they were at line 0, no `:LINE`), and a wrong
+// type is an error of the spec, not an internal one (nlohmann's type_error).
+TEST(Reliability, BatchSpecErrorsNameTheirLine) {
+    const std::string head = "{\n\"columns\": {\n \"model\": \"m.xml\",\n \"work\": \"trim\",\n";
+    for (const auto& [text, reason] : std::vector<std::pair<std::string, std::string>>{
+             {head + "@ \"speed_kt\": {\"grid\": {\"from\": 0, \"to\": \"x\", \"step\": 1}}\n}\n}", "a grid's from, to and step are numbers"},
+             {"{\n@\"samples\": \"x\",\n\"columns\": {}}", "samples must be a whole number"},
+             {head + "@ \"altitude_m\": [1, {}]\n}\n}", "expected a number or a string"},
+             {head + " \"altitude_m\": {\"normal\": [0,\n@ 1e999]}\n}\n}", "not JSON: number overflow"},
+             {"{\n\"columns\":\n@[1,,2]}", "not JSON: syntax error"},
+             {"{\n\"columns\": {},\n@\"nosuch\": 1}", "unknown key 'nosuch'"},
+         }) {
+        std::string t = text;
+        const size_t at = t.find('@');
+        const int line = int(std::count(t.begin(), t.begin() + long(at), '\n')) + 1;
+        t.erase(at, 1);
+        SCOPED_TRACE(t);
+        const fs::path spec = modelsCopy() / "spec.json";
+        std::ofstream(spec, std::ios::trunc) << t;
+        const auto r = rt::runCommand(std::string(ROTORSIM_CLI) + " batch-gen '" + spec.string() + "' --seed 1 --out '" + (modelsCopy() / "cases.csv").string() + "'");
+        EXPECT_EQ(r.exitCode, 1) << r.out;
+        EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
+        EXPECT_NE(r.out.find(spec.string() + ":" + std::to_string(line) + ":"), std::string::npos) << "expected line " << line << ": " << r.out;
+        EXPECT_NE(r.out.find(reason), std::string::npos) << r.out;
+    }
 }
 
 // Finding 10: API misuse throws UsageError.

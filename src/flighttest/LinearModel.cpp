@@ -2,6 +2,7 @@
 // transfer function or the state space of `rotorsim linearize --json`, evaluated at s = j 2 pi f
 // [Tischler & Remple, "Aircraft and Rotorcraft System Identification", 2nd ed. 2012: transfer-function
 // and state-space model identification, where a model's response is overlaid on the identified one].
+#include "model/JsonLocate.h"
 #include "model/Table.h"
 #include "rotorsim/Error.h"
 #include "rotorsim/FrequencyResponse.h"
@@ -26,78 +27,15 @@ struct Source {
     std::string path, text;
 };
 /// The keys (objects) and 0-based indices (arrays, written "[i]") from the document to a value.
-using JsonPath = std::vector<std::string>;
+using JsonPath = jsonloc::Path;
 
 /// Bounds of what the evaluation does per frequency (an LU of the state matrix).
 constexpr size_t kMaxStates = 1000;
 
-int lineAt(const std::string& text, size_t offset) {
-    return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(std::min(offset, text.size())), '\n'));
-}
-
-size_t skipSpace(const std::string& t, size_t p) {
-    while (p < t.size() && std::isspace(static_cast<unsigned char>(t[p]))) ++p;
-    return p;
-}
-
-/// After the value starting at \p p (the text is valid JSON: nlohmann parsed it).
-size_t skipValue(const std::string& t, size_t p) {
-    int depth = 0;
-    for (bool inString = false; p < t.size(); ++p) {
-        const char c = t[p];
-        if (inString) {
-            if (c == '\\') ++p;
-            else if (c == '"') inString = false;
-            if (!inString && depth == 0) return p + 1;
-            continue;
-        }
-        if (c == '"') inString = true;
-        else if (c == '[' || c == '{') ++depth;
-        else if (c == ']' || c == '}') {
-            if (depth == 0) return p; // the end of a scalar at the end of its container
-            if (--depth == 0) return p + 1;
-        } else if (depth == 0 && (c == ',' || std::isspace(static_cast<unsigned char>(c)))) return p;
-    }
-    return p;
-}
-
-/// The start of the member \p step of the container at \p p (the last of equal keys, as nlohmann
-/// keeps it), or npos.
-size_t child(const std::string& t, size_t p, const std::string& step) {
-    if (p >= t.size() || (t[p] != '{' && t[p] != '[')) return std::string::npos;
-    const bool array = t[p] == '[';
-    const long want = array && step.size() > 2 && step.front() == '[' ? std::atol(step.c_str() + 1) : -1;
-    size_t found = std::string::npos;
-    p = skipSpace(t, p + 1);
-    for (long i = 0; p < t.size() && t[p] != ']' && t[p] != '}'; ++i) {
-        bool match = array && i == want;
-        if (!array) {
-            const size_t keyEnd = skipValue(t, p);
-            match = keyEnd >= p + 2 && t.compare(p + 1, keyEnd - p - 2, step) == 0;
-            p = skipSpace(t, skipSpace(t, keyEnd) + 1); // past the ':'
-        }
-        if (match) found = p;
-        p = skipSpace(t, skipValue(t, p));
-        if (p < t.size() && t[p] == ',') p = skipSpace(t, p + 1);
-    }
-    return found;
-}
-
-/// The line of the value at \p at (of the deepest step found).
-int lineOf(const Source& s, const JsonPath& at) {
-    size_t p = skipSpace(s.text, 0);
-    for (const auto& step : at) {
-        const size_t c = child(s.text, p, step);
-        if (c == std::string::npos) break;
-        p = c;
-    }
-    return lineAt(s.text, p);
-}
-
 [[noreturn]] void fail(const Source& s, const JsonPath& at, const std::string& why) {
     std::string name;
     for (const auto& step : at) name += step.front() == '[' ? step : (name.empty() ? "" : "/") + step;
-    throw ModelError(s.path, lineOf(s, at), name, why);
+    throw ModelError(s.path, jsonloc::lineOf(s.text, at), name, why);
 }
 
 JsonPath operator+(JsonPath p, const std::string& step) {
@@ -216,21 +154,14 @@ void readFullOrder(const Source& s, const json& j, const std::string& input, con
     m.description = "full-order sampled model: " + output + " / " + input;
 }
 
-/// The parsed document; a syntax error at its line (nlohmann gives the byte), a number beyond
-/// double's range at the line of its text.
+/// The parsed document; a syntax error at its line (jsonloc::errorLine).
 json parseSource(const Source& s) {
     try {
         return json::parse(s.text);
-    } catch (const json::parse_error& e) {
-        std::string why = e.what();
-        const size_t col = why.find("column ");
-        if (col != std::string::npos && why.find(": ", col) != std::string::npos) why = why.substr(why.find(": ", col) + 2);
-        throw ModelError(s.path, lineAt(s.text, e.byte > 0 ? e.byte - 1 : 0), "", "not JSON: " + why);
     } catch (const json::exception& e) {
-        std::string why = e.what();
-        const size_t q = why.find('\'');
-        const size_t at = q == std::string::npos ? 0 : s.text.find(why.substr(q + 1, why.rfind('\'') - q - 1));
-        throw ModelError(s.path, lineAt(s.text, at == std::string::npos ? 0 : at), "", "not JSON: " + why.substr(why.find(']') + 2));
+        std::string why;
+        const int line = jsonloc::errorLine(s.text, e, why);
+        throw ModelError(s.path, line, "", "not JSON: " + why);
     }
 }
 
