@@ -273,7 +273,7 @@ TEST(BatchGen, GridIsTheCartesianProductFirstColumnSlowest) {
         batch::generateCases(R"({"columns": {"model": "m", "work": "trim", "x": {"gauss": [0, 1]}}})", "s.json", 1);
         FAIL();
     } catch (const std::exception& e) {
-        EXPECT_NE(std::string(e.what()).find("s.json: column 'x': 'gauss' is not grid"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("s.json:1: column 'x': 'gauss' is not grid"), std::string::npos) << e.what();
     }
 }
 
