@@ -156,7 +156,7 @@ TEST(Batch, BadTrimConditionsFailTheirCaseNamingTheColumn) {
     EXPECT_EQ(r.exitCode, 5) << r.out;
     auto rows = resultRows(d / "out" / "results.csv");
     const std::string table = (d / "cases.csv").string();
-    EXPECT_EQ(rows["fast"][2], table + ":2: column 'speed_kt' must be an airspeed in knots in [0, 400), got 500.000000");
+    EXPECT_EQ(rows["fast"][2], table + ":2: column 'speed_kt' must be an airspeed in knots in [0, 400), got 500");
     EXPECT_EQ(rows["both"][2], table + ":3: give climb_fpm or gamma_deg, not both");
     EXPECT_EQ(rows["word"][2], table + ":4: column 'altitude_m': 'high' is not a finite number");
     EXPECT_EQ(rows["nopart"][2], table + ":5: column 'mass_kg@rotor': the model " + model + " has no part 'rotor'");
