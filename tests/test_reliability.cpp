@@ -241,7 +241,7 @@ TEST(Reliability, CommandLineAndFilesAreChecked) {
     fs::remove(fifo);
 }
 
-// Found by scripts/sweepfuzz.py: the batch files are read bounded (/dev/zero hung `batch` and
+// Found by the runs by hand beside scripts/sweepfuzz.py: the batch files are read bounded (/dev/zero hung `batch` and
 // `batch-gen`), batch-gen's seed is range-checked (CLI11 wrapped -1 to 2^64 - 1 and saturated an
 // overflow, exit 0), an echoed option value is short (%g, not 300 digits).
 TEST(Reliability, BatchFilesSeedsAndEchoedOptions) {
