@@ -13,9 +13,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <utility>
+#include <vector>
 #include <sys/stat.h>
 
 namespace fs = std::filesystem;
@@ -216,7 +219,11 @@ TEST(Reliability, CommandLineAndFilesAreChecked) {
                          Cli{"run '" + model + "' --duration 0.01 --out /dev/full", "cannot write output file '/dev/full'", 2},
                          Cli{"run '" + model + "' --duration 0.01 --out ''", "--out needs a file name", 2},
                          Cli{"run /dev/zero --duration 0.01 --out /dev/null", "not a regular file", 1},
-                         Cli{"run /tmp --duration 0.01 --out /dev/null", "is a directory", 1}}) {
+                         Cli{"run /tmp --duration 0.01 --out /dev/null", "is a directory", 1},
+                         // the command-line parser's own errors: one line too (found by scripts/sweepfuzz.py)
+                         Cli{"run '" + model + "' --dt abc --out /dev/null", "Could not convert: --dt = abc", 2},
+                         Cli{"run '" + model + "' --duration 1 --duration 2 --out /dev/null", "--duration", 2},
+                         Cli{"rotor '" + model + "' --rpm", "--rpm", 2}}) {
         SCOPED_TRACE(c.args);
         const auto r = rt::runCommand(cli + " " + c.args);
         EXPECT_EQ(r.exitCode, c.exitCode) << r.out;
@@ -232,6 +239,59 @@ TEST(Reliability, CommandLineAndFilesAreChecked) {
     EXPECT_EQ(r.exitCode, 1) << r.out;
     EXPECT_NE(r.out.find("not a regular file"), std::string::npos) << r.out;
     fs::remove(fifo);
+}
+
+// Found by the runs by hand beside scripts/sweepfuzz.py: the batch files are read bounded (/dev/zero hung `batch` and
+// `batch-gen`), batch-gen's seed is range-checked (CLI11 wrapped -1 to 2^64 - 1 and saturated an
+// overflow, exit 0), an echoed option value is short (%g, not 300 digits).
+TEST(Reliability, BatchFilesSeedsAndEchoedOptions) {
+    const std::string cli = "timeout 20 " + std::string(ROTORSIM_CLI);
+    const std::string spec = rt::sourcePath("examples/batch/bo105_envelope.json"), out = (modelsCopy() / "cases.csv").string();
+    struct Cli {
+        std::string args, reason;
+        int exitCode;
+    };
+    for (const Cli& c : {Cli{"batch /dev/zero --out '" + (modelsCopy() / "b").string() + "'", "/dev/zero:1: is not a regular file", 1},
+                         Cli{"batch-gen /dev/zero --seed 1 --out '" + out + "'", "/dev/zero:1: is not a regular file", 1},
+                         Cli{"batch-gen '" + spec + "' --seed -1 --out '" + out + "'", "--seed must be an integer", 2},
+                         Cli{"batch-gen '" + spec + "' --seed 18446744073709551616 --out '" + out + "'", "--seed must be an integer", 2},
+                         Cli{"trim '" + rt::sourcePath("models/bo105.xml") + "' --turn-rate-dps 1e300", "got 1e+300", 2}}) {
+        SCOPED_TRACE(c.args);
+        const auto r = rt::runCommand(cli + " " + c.args);
+        EXPECT_EQ(r.exitCode, c.exitCode) << r.out;
+        EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
+        EXPECT_NE(r.out.find(c.reason), std::string::npos) << r.out;
+        EXPECT_LT(r.out.size(), 200u) << r.out;
+    }
+    const auto r = rt::runCommand(cli + " batch-gen '" + spec + "' --seed 18446744073709551615 --out '" + out + "'");
+    EXPECT_EQ(r.exitCode, 0) << r.out; // the largest seed is one
+}
+
+// The batch-gen spec's errors name its line too (they were at line 0, no `:LINE`), and a wrong
+// type is an error of the spec, not an internal one (nlohmann's type_error).
+TEST(Reliability, BatchSpecErrorsNameTheirLine) {
+    const std::string head = "{\n\"columns\": {\n \"model\": \"m.xml\",\n \"work\": \"trim\",\n";
+    for (const auto& [text, reason] : std::vector<std::pair<std::string, std::string>>{
+             {head + "@ \"speed_kt\": {\"grid\": {\"from\": 0, \"to\": \"x\", \"step\": 1}}\n}\n}", "a grid's from, to and step are numbers"},
+             {"{\n@\"samples\": \"x\",\n\"columns\": {}}", "samples must be a whole number"},
+             {head + "@ \"altitude_m\": [1, {}]\n}\n}", "expected a number or a string"},
+             {head + " \"altitude_m\": {\"normal\": [0,\n@ 1e999]}\n}\n}", "not JSON: number overflow"},
+             {"{\n\"columns\":\n@[1,,2]}", "not JSON: syntax error"},
+             {"{\n\"columns\": {},\n@\"nosuch\": 1}", "unknown key 'nosuch'"},
+         }) {
+        std::string t = text;
+        const size_t at = t.find('@');
+        const int line = int(std::count(t.begin(), t.begin() + long(at), '\n')) + 1;
+        t.erase(at, 1);
+        SCOPED_TRACE(t);
+        const fs::path spec = modelsCopy() / "spec.json";
+        std::ofstream(spec, std::ios::trunc) << t;
+        const auto r = rt::runCommand(std::string(ROTORSIM_CLI) + " batch-gen '" + spec.string() + "' --seed 1 --out '" + (modelsCopy() / "cases.csv").string() + "'");
+        EXPECT_EQ(r.exitCode, 1) << r.out;
+        EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
+        EXPECT_NE(r.out.find(spec.string() + ":" + std::to_string(line) + ":"), std::string::npos) << "expected line " << line << ": " << r.out;
+        EXPECT_NE(r.out.find(reason), std::string::npos) << r.out;
+    }
 }
 
 // Finding 10: API misuse throws UsageError.
@@ -279,6 +339,62 @@ TEST(Reliability, EarlierFindings) {
                   R"(<rotor name="main" parent="fuselage" blades="4" direction="ccw"><controls><theta0 value="0.1"/></controls>)", "", 1, "is flown by <flight_controls>"},
          })
         expectContract(c, runMutated(c));
+}
+
+// The linear-model file of `freqresp --model` (issue 14's "line 0"): every error names the file and
+// the line of the value it is about (a syntax error's line from the parser's byte, a field's from
+// its place in the text), exit 1; a model whose response is not finite or zero, exit 2.
+TEST(Reliability, LinearModelFileErrorsNameTheirLine) {
+    const fs::path d = modelsCopy() / "linear";
+    fs::create_directories(d);
+    {
+        std::ofstream csv(d / "sweep.csv");
+        csv << "simulation/time_s,u,y\n";
+        for (int i = 0; i < 200; ++i) csv << i * 0.01 << "," << std::sin(i * 0.37) << "," << std::cos(i * 0.29) << "\n";
+    }
+    struct JsonCase {
+        std::string text;   ///< the file; the error's line is that of the text's first '@' (removed)
+        std::string reason; ///< part of the message
+        int exitCode = 1;
+    };
+    const std::string ss = R"("states": ["x1", "x2"], "controls": ["u"],)";
+    for (const JsonCase& c : {
+             JsonCase{"{\n\"numerator\": [1,\n@ 2,,]\n}", "not JSON: syntax error"},
+             JsonCase{"{\n\"numerator\": [1],\n@\"denominator\": [1, 1e309]\n}", "number overflow"},
+             JsonCase{"{\n\"numerator\": [1],\n@\"denominator\": [1, \"x\"]\n}", "expected a number"},
+             JsonCase{"{\n\"numerator\": [1],\n@\"denominator\": [0, 1]\n}", "non-zero leading coefficient"},
+             JsonCase{"{\n@\"numerator\": [1]\n}", "no 'denominator'"},
+             JsonCase{"{\n\"numerator\": [1], \"denominator\": [1, 1],\n@\"delay_s\": -1\n}", "must not be negative"},
+             JsonCase{"@[1, 2]", "expected a JSON object"},
+             JsonCase{"{\n" + ss + "\n\"A\": [[0, 1],\n@ [-5]],\n\"B\": [[0], [1]]\n}", "row 2 has 1 numbers, expected 2"},
+             JsonCase{"{\n" + ss + "\n\"A\": [[0, 1], [-5, -3]],\n@\"B\": [[0]]\n}", "has 1 rows, expected 2"},
+             JsonCase{"{\n\"states\": [\"x1\",\n@ 7], \"controls\": [\"u\"], \"A\": [[0]], \"B\": [[1]]\n}", "must be a name"},
+             JsonCase{"{\n" + ss + "\n\"A\": [[0, 1], [-5, -3]], \"B\": [[0], [1]],\n\"full_order\": {\"Phi\": [[1, 0], [0, 1]], \"Gamma\": [[0], [1]],\n"
+                      "\"C\": [[1, 0], [0, 1]],\n@\"period_s\": -0.1}\n}", "must be positive"},
+             JsonCase{"{\n" + ss + "\n\"A\": [[0, 1], [-5, -3]], \"B\": [[0], [1]],\n@\"full_order\": {\"Phi\": [[1, 0], [0, 1]],\n\"C\": [[1, 0], [0, 1]]}\n}", "no 'Gamma'"},
+             JsonCase{"{\"numerator\": [0], \"denominator\": [1, 1]}", "response at", 2},
+         }) {
+        std::string text = c.text;
+        const size_t at = text.find('@');
+        const int line = at == std::string::npos ? 0 : int(std::count(text.begin(), text.begin() + long(at), '\n')) + 1;
+        if (at != std::string::npos) text.erase(at, 1);
+        SCOPED_TRACE(text);
+        std::ofstream(d / "model.json", std::ios::trunc) << text;
+        const auto r = rt::runCommand(std::string(ROTORSIM_CLI) + " freqresp '" + (d / "sweep.csv").string() + "' --input u --output y --out '" +
+                                      (d / "out").string() + "' --model '" + (d / "model.json").string() + "' --model-output x1");
+        EXPECT_EQ(r.exitCode, c.exitCode) << r.out;
+        EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
+        EXPECT_NE(r.out.find(c.reason), std::string::npos) << r.out;
+        if (c.exitCode == 1) {
+            const std::string where = (d / "model.json").string() + ":" + std::to_string(line) + ":";
+            EXPECT_NE(r.out.find(where), std::string::npos) << "expected " << where << " in " << r.out;
+        }
+    }
+    // a device as the model file: refused at once, line 1
+    const auto r = rt::runCommand(std::string(ROTORSIM_CLI) + " freqresp '" + (d / "sweep.csv").string() + "' --input u --output y --out '" +
+                                  (d / "out").string() + "' --model /dev/zero");
+    EXPECT_EQ(r.exitCode, 1) << r.out;
+    EXPECT_NE(r.out.find("/dev/zero:1: "), std::string::npos) << r.out;
 }
 
 // The C++-built model: checkModel catches a pin with a zero axis; the free-root message for a slider.

@@ -295,7 +295,7 @@ void addStandOptions(CLI::App* c, StandArgs& a, Common& o) {
 
 void checkStandNumbers(CLI::App* sc, const StandArgs& a) {
     auto check = [&](const char* opt, double v, bool ok, const char* what) {
-        if (sc->count(opt) && !(std::isfinite(v) && ok)) throw UsageError(std::string(opt) + " must be " + what + ", got " + std::to_string(v));
+        if (sc->count(opt) && !(std::isfinite(v) && ok)) throw UsageError(std::string(opt) + " must be " + what + ", got " + cli::numText(v));
     };
     check("--collective-deg", a.collDeg, true, "a finite angle");
     check("--cyclic-s-deg", a.cycSDeg, true, "a finite angle");
@@ -440,7 +440,7 @@ int cmdLiftoff(const Common& o) {
 void checkNumbers(CLI::App* sc, const Common& o) {
     auto check = [&](const char* opt, double v, bool ok, const char* what) {
         if (sc->get_option_no_throw(opt) && sc->count(opt) && !(std::isfinite(v) && ok))
-            throw UsageError(std::string(opt) + " must be " + what + ", got " + std::to_string(v));
+            throw UsageError(std::string(opt) + " must be " + what + ", got " + cli::numText(v));
     };
     check("--dt", o.dt, o.dt > 0, "a positive step [s]");
     check("--duration", o.duration, o.duration > 0, "a positive time [s]");
@@ -534,8 +534,10 @@ int main(int argc, char** argv) {
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
-        const int rc = app.exit(e);
-        return rc == 0 ? 0 : 2;
+        if (e.get_exit_code() == 0) return app.exit(e); // --help: the help text, exit 0
+        // one line, as every other error (CLI11's own adds a second "Run with --help" line)
+        std::cerr << "rotorsim: error: " << rotorsim::oneLine(e.what()) << " (--help lists the options)\n";
+        return 2;
     }
     return withExitCodes([&] {
         CLI::App* sc = app.get_subcommands().front();
