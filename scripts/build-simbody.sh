@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Build Simbody in Release (NDEBUG, -O2: Simbody's own Release flags) from Debian's source package of
+# Build Simbody in Release (NDEBUG, -O3) from Debian's source package of
 # the installed libsimbody-dev version, into a prefix outside the repository, and print the prefix.
 # Debian's binary package is built without NDEBUG (index checks and dynamic_cast checks on in every
 # cache access) and with the hardening flags; docs/performance.md measures the difference.
@@ -7,16 +7,16 @@
 #   scripts/build-simbody.sh [PREFIX]
 #
 # PREFIX defaults to $ROTORSIM_SIMBODY_PREFIX, else ~/.cache/rotorsim/simbody-VERSION-release (with
-# -O3 etc. in the name when ROTORSIM_SIMBODY_OPT is set). Nothing is rebuilt when PREFIX already holds
-# this version and these flags (the stamp file .rotorsim-simbody); about 6 min on 2 cores otherwise.
-# ROTORSIM_SIMBODY_OPT replaces Simbody's Release optimisation flag -O2 (e.g. "-O3", "-O3 -march=native";
-# docs/performance.md measured both). Needs a deb-src entry for Debian's archive: added (as
+# the flags in the name when ROTORSIM_SIMBODY_OPT is not the default). Nothing is rebuilt when PREFIX
+# already holds this version and these flags (the stamp file .rotorsim-simbody); about 6 min on 2
+# cores otherwise. ROTORSIM_SIMBODY_OPT replaces the optimisation flag: default -O3 (Simbody's own
+# Release flag is -O2; docs/performance.md measured both; the whole test suite passes with either). Needs a deb-src entry for Debian's archive: added (as
 # /etc/apt/sources.list.d/rotorsim-deb-src.sources, from debian.sources) when apt has none.
 set -euo pipefail
 version=$(dpkg-query -W -f='${Version}' libsimbody-dev 2>/dev/null) || {
   echo "build-simbody.sh: libsimbody-dev is not installed (run scripts/setup-debian.sh first)" >&2; exit 1; }
-opt=${ROTORSIM_SIMBODY_OPT:--O2}
-tag=""; [ "$opt" != "-O2" ] && tag="$(printf '%s' "$opt" | tr -c 'A-Za-z0-9=' '_')"
+opt=${ROTORSIM_SIMBODY_OPT:--O3}
+tag=""; [ "$opt" != "-O3" ] && tag="$(printf '%s' "$opt" | tr -c 'A-Za-z0-9=' '_')"
 prefix=${1:-${ROTORSIM_SIMBODY_PREFIX:-${XDG_CACHE_HOME:-$HOME/.cache}/rotorsim/simbody-${version}-release${tag}}}
 stamp="$prefix/.rotorsim-simbody"
 if [ -f "$stamp" ] && [ "$(cat "$stamp")" = "$version release $opt" ]; then echo "$prefix"; exit 0; fi
