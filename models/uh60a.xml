@@ -9,11 +9,12 @@
      (1981; the GenHel model), as transcribed in marek-cel/mscsim-docs (CC0), unless stated.
      Body axes x fwd, y right, z down; origin at the 7258 kg CG (SL 9.09 m, WL 6.38 m). -->
 <rotorsim name="uh60a" version="1">
-  <!-- the rotor's rate of the first published design's simulator, 420 Hz (7 steps per 60 Hz host
-       frame), with Kutta's third-order method: trim within 0.0002 deg and 0.002 % power and a 60 kt
-       doublet within 0.9 % of an RK4 0.25 ms reference (docs/performance.md, "The model's own step") -->
+  <!-- 540 Hz (9 steps per 60 Hz host frame) with Kutta's third-order method: trim within 0.0001 deg
+       and 0.002 % power, and the hover and 60 kt doublets within 0.6 % of an RK4 0.25 ms reference;
+       the first published design's 420 Hz misses the hover doublet by 3.3 % (docs/performance.md,
+       "The model's own step and integrator") -->
   <simulation integrator="kutta3">
-    <dt value="0.002380952380952381" unit="s"/>
+    <dt value="0.001851851851851852" unit="s"/>
     <duration value="20" unit="s"/>
     <output_interval value="0.016666666666666666" unit="s"/>
   </simulation>
