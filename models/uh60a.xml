@@ -9,10 +9,14 @@
      (1981; the GenHel model), as transcribed in marek-cel/mscsim-docs (CC0), unless stated.
      Body axes x fwd, y right, z down; origin at the 7258 kg CG (SL 9.09 m, WL 6.38 m). -->
 <rotorsim name="uh60a" version="1">
-  <simulation integrator="rk4">
-    <dt value="0.001" unit="s"/>
+  <!-- 540 Hz (9 steps per 60 Hz host frame) with Kutta's third-order method: trim within 0.0001 deg
+       and 0.002 % power, and the hover and 60 kt doublets within 0.6 % of an RK4 0.25 ms reference;
+       the first published design's 420 Hz misses the hover doublet by 3.3 % (docs/performance.md,
+       "The model's own step and integrator") -->
+  <simulation integrator="kutta3">
+    <dt value="0.001851851851851852" unit="s"/>
     <duration value="20" unit="s"/>
-    <output_interval value="0.01" unit="s"/>
+    <output_interval value="0.016666666666666666" unit="s"/>
   </simulation>
 
   <part name="fuselage" kind="body" parent="ground">

@@ -310,7 +310,11 @@ struct AtmosphereDesc {
 /// How the blade pitch follows the swashplate.
 enum class FeatheringMode {
     PitchLink,  ///< stiff spring-damper pitch link; reaction on the hub azimuth (default, fast)
-    Constraint  ///< exact holonomic coupling of pitch to hub azimuth (slower: constraint solve)
+    Constraint, ///< exact holonomic coupling of pitch to hub azimuth (slower: constraint solve)
+    /// The pitch a prescribed motion of time, theta_k(t) on psi_k = psi0 + Omega t: exact like the
+    /// constraint without its solve. Needs a prescribed-speed hub (<drive mode="prescribed">) and
+    /// the rotor's own controls; the rotor test stand uses it (not a model-file setting).
+    Prescribed
 };
 
 struct RotorDesc {
@@ -357,7 +361,7 @@ struct BaileyRotorDesc {
     int sourceLine = 0;
 };
 
-enum class IntegratorKind { RK4, RK3, SemiExplicitEuler2, RKMerson };
+enum class IntegratorKind { RK4, RK3, SemiExplicitEuler2, RKMerson, Kutta3, Heun2 };
 
 /// Bounds of every run (docs/model-format.md, "Limits"): a fixed step of at least 1 us (the elastic
 /// rotor's step is 1e-4 s; below 1 us a double's time loses the step after a day of simulated time)
