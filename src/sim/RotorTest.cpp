@@ -10,6 +10,7 @@
 
 #include <Eigen/Dense>
 
+#include <array>
 #include <cmath>
 #include <set>
 
@@ -176,7 +177,9 @@ std::vector<int> freeCoordinates(Simulation& sim, std::vector<double> y, int nq)
 bool startAtEquilibrium(Simulation& sim) {
     constexpr int kMaxIter = 8;
     constexpr double kTol = 1e-9; // residual [rad/s^2 and the states' rates]: far below the revolution test's
-    const auto [nq, nu, nz] = sim.getStateVectorSizes();
+    // plain ints, not a structured binding: lambdas capture those only from C++20 on (clang refuses)
+    const std::array<int, 3> sizes = sim.getStateVectorSizes();
+    const int nq = sizes[0], nu = sizes[1], nz = sizes[2];
     if (nq != nu) return false; // a quaternion on the stand: no one-to-one q <-> u
     const std::vector<double> cold = sim.getStateVector();
     std::vector<double> y0 = cold;
