@@ -1,14 +1,12 @@
 #include "batch/Csv.h"
 
+#include "model/BoundedRead.h"
 #include "rotorsim/Error.h"
 
 #include <cmath>
 #include <cstdio>
 #include <sstream>
 
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 namespace batch {
 
@@ -82,25 +80,10 @@ std::string fmtValue(double v) {
 }
 
 std::string readBoundedText(const std::string& path, size_t maxBytes, const std::string& what) {
-    // O_NONBLOCK: opening a FIFO without a writer returns at once (then refused as not a regular file)
-    const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
-    if (fd < 0) throw rotorsim::UsageError(path + ": cannot read the " + what);
-    struct stat st {};
-    std::string text, why;
-    if (::fstat(fd, &st) != 0) why = "cannot read the " + what;
-    else if (S_ISDIR(st.st_mode)) why = "is a directory, not a " + what;
-    else if (!S_ISREG(st.st_mode)) why = "is not a regular file (a device or a FIFO): a " + what + " must be a file";
-    else if (static_cast<unsigned long long>(st.st_size) > maxBytes)
-        why = "the " + what + " has " + std::to_string(st.st_size) + " bytes, more than the limit of " + std::to_string(maxBytes);
-    else {
-        text.resize(static_cast<size_t>(st.st_size));
-        size_t got = 0;
-        for (ssize_t n = 1; got < text.size() && n > 0; got += n > 0 ? static_cast<size_t>(n) : 0) n = ::read(fd, &text[got], text.size() - got);
-        text.resize(got);
-    }
-    ::close(fd);
-    if (!why.empty()) throw rotorsim::ModelError(path, 1, "", why);
-    return text;
+    rotorsim::BoundedRead r = rotorsim::readBoundedRegularFile(path, maxBytes, what, "cannot read the " + what);
+    if (!r.opened) throw rotorsim::UsageError(path + ": cannot read the " + what);
+    if (!r.why.empty()) throw rotorsim::ModelError(path, 1, "", r.why);
+    return std::move(r.text);
 }
 
 } // namespace batch

@@ -1,4 +1,6 @@
 #include "model/Table.h"
+
+#include "model/BoundedRead.h"
 #include "rotorsim/Math.h"
 
 #include "rotorsim/Error.h"
@@ -11,9 +13,6 @@
 #include <limits>
 #include <sstream>
 
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 namespace rotorsim {
 
@@ -25,30 +24,10 @@ std::string readBoundedFile(const std::string& path, size_t maxBytes, const std:
         if (refFile.empty()) throw ModelError(path, 1, "", why);
         throw ModelError(refFile, refLine, refElement, what + " '" + path + "': " + why);
     };
-    // O_NONBLOCK: opening a FIFO without a writer returns at once (then refused as not a regular file)
-    const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
-    if (fd < 0) fail("cannot open " + what);
-    struct stat st {};
-    std::string text;
-    std::string why;
-    if (::fstat(fd, &st) != 0) why = "cannot read " + what;
-    else if (S_ISDIR(st.st_mode)) why = "is a directory, not a " + what;
-    else if (!S_ISREG(st.st_mode)) why = "is not a regular file (a device or a FIFO): a " + what + " must be a file";
-    else if (static_cast<unsigned long long>(st.st_size) > maxBytes)
-        why = "the " + what + " has " + std::to_string(st.st_size) + " bytes, more than the limit of " + std::to_string(maxBytes);
-    else {
-        text.resize(static_cast<size_t>(st.st_size));
-        size_t got = 0;
-        while (got < text.size()) {
-            const ssize_t n = ::read(fd, &text[got], text.size() - got);
-            if (n <= 0) break;
-            got += static_cast<size_t>(n);
-        }
-        text.resize(got); // a file that shrank while read: what was there
-    }
-    ::close(fd);
-    if (!why.empty()) fail(why);
-    return text;
+    BoundedRead r = readBoundedRegularFile(path, maxBytes, what, "cannot read " + what);
+    if (!r.opened) fail("cannot open " + what);
+    if (!r.why.empty()) fail(r.why);
+    return std::move(r.text);
 }
 
 std::vector<std::vector<double>> readCsv(const std::string& path, const std::string& refFile,
