@@ -131,3 +131,89 @@ TEST(BeamFrequency, RotatingMatchesSouthwell) {
 }
 
 } // namespace
+
+namespace {
+
+// The shipped elastic rotor's blade modes at the model's own step and integrator against RK4 at
+// 0.25 ms (issue 13: within 1 %): models/bo105_hingeless.xml on a stand (airframe welded to the
+// ground, hub speed prescribed at its rated 44.4 rad/s, no gravity, aerodynamics off so that the
+// structural modes ring), blade 1 released from a deflected shape. Its blades are elastic in flap
+// and lag only (elastic="flap lag"), so there is no torsion mode to compare; the feathering is the
+// swashplate's prescribed pitch.
+constexpr double kOwnStepModeTol = 0.01; // the speed issue's acceptance: 1 %
+
+struct Modes {
+    double flap1, flap2, lag1;
+};
+
+rotorsim::ModelDesc bo105OnStand() {
+    auto m = rotorsim::loadModel(rt::sourcePath("models/bo105_hingeless.xml"));
+    m.updPart("fuselage")->joint.type = rotorsim::JointType::Ground;
+    m.settings.gravity = 0;
+    for (auto& r : m.rotors) {
+        r.drive.mode = rotorsim::DriveMode::PrescribedSpeed;
+        r.aero.enabled = false;
+    }
+    // flap: the tip-load shape plus a kink at mid-span (which also rings the second flap mode);
+    // lag: the tip-load shape
+    const int n = 10;
+    double prevF = 0, prevL = 0;
+    for (int i = 0; i < n; ++i) {
+        const double x = (i + 0.5) / n, shape = (3 * x * x - x * x * x) / 2; // tip deflection 1 at x = 1
+        const double f = 0.02 * shape + (i == n / 2 ? 0.01 : 0), l = 0.01 * shape;
+        m.updPart("main_b1_s" + std::to_string(i + 1) + "_flap")->joint.initialAngle = f - prevF;
+        m.updPart("main_b1_s" + std::to_string(i + 1))->joint.initialAngle = l - prevL;
+        prevF = f;
+        prevL = l;
+    }
+    return m;
+}
+
+/// Tip flap and lag displacements of blade 1 over 3 s, their spectral peaks in bands of the rated
+/// speed; with \p ref the peaks are searched within 10 % of the reference's.
+Modes bladeModes(const rotorsim::ModelDesc& m, bool ownStep, const Modes* ref) {
+    rotorsim::SimulationOptions o;
+    if (!ownStep) {
+        o.useModelIntegrator = false;
+        o.integrator = rotorsim::IntegratorKind::RK4;
+        o.dt = 2.5e-4;
+    }
+    rotorsim::Simulation sim(m, o);
+    std::vector<double> t, flap, lag;
+    const double span = 4.61 / 10; // segment length [m]: (4.91 - 0.3) / 10
+    while (sim.getTime() < 3.0) {
+        sim.advanceTo(sim.getTime() + 1e-3);
+        double a = 0, b = 0, wf = 0, wl = 0;
+        for (int i = 1; i <= 10; ++i) {
+            const std::string seg = "rotor/main/blade[1]/segment[" + std::to_string(i) + "]/";
+            a += sim.getProperty(seg + "flap_deg") * rt::kPi / 180;
+            b += sim.getProperty(seg + "lag_deg") * rt::kPi / 180;
+            wf += span * std::sin(a);
+            wl += span * std::sin(b);
+        }
+        t.push_back(sim.getTime());
+        flap.push_back(wf);
+        lag.push_back(wl);
+    }
+    const double W = 44.4; // rated speed [rad/s]
+    auto peak = [&](const std::vector<double>& y, double lo, double hi, double refW) {
+        return ref ? rt::refinedDftPeak(t, y, 0.9 * refW, 1.1 * refW) : rt::refinedDftPeak(t, y, lo * W, hi * W);
+    };
+    return {peak(flap, 0.8, 1.6, ref ? ref->flap1 : 0), peak(flap, 2.0, 5.0, ref ? ref->flap2 : 0),
+            peak(lag, 0.3, 0.95, ref ? ref->lag1 : 0)};
+}
+
+TEST(BeamFrequency, ShippedElasticRotorKeepsItsModesAtItsOwnStep) {
+    const auto m = bo105OnStand();
+    const Modes ref = bladeModes(m, false, nullptr);
+    const Modes own = bladeModes(m, true, &ref);
+    std::printf("[ measured ] bo105_hingeless on the stand (%s, %.6g s) vs RK4 0.25 ms: flap 1 %.4f / %.4f rad/s (%.2f/rev), "
+                "flap 2 %.4f / %.4f (%.2f/rev), lag 1 %.4f / %.4f (%.2f/rev)\n",
+                rotorsim::toString(m.settings.integrator), m.settings.dt, own.flap1, ref.flap1, ref.flap1 / 44.4, own.flap2, ref.flap2,
+                ref.flap2 / 44.4, own.lag1, ref.lag1, ref.lag1 / 44.4);
+    EXPECT_NEAR(own.flap1 / ref.flap1, 1.0, kOwnStepModeTol);
+    EXPECT_NEAR(own.flap2 / ref.flap2, 1.0, kOwnStepModeTol);
+    EXPECT_NEAR(own.lag1 / ref.lag1, 1.0, kOwnStepModeTol);
+}
+
+} // namespace

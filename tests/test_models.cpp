@@ -10,7 +10,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <iterator>
 #include <regex>
+#include <utility>
 
 namespace {
 
@@ -199,6 +202,57 @@ TEST(Integrators, OwnExplicitMethodsHaveTheirOrder) {
     EXPECT_NEAR(h1 / h2, 4.0, 1.0);
     EXPECT_EQ(rotorsim::integratorFromString("kutta3"), K::Kutta3);
     EXPECT_STREQ(rotorsim::toString(K::Heun2), "heun2");
+    // the Rosenbrock method ROS2 is second order [Verwer et al. 1999, sec. 2], here with its
+    // Jacobian at every step (a W held over half a revolution of this two-bladed rotor drifts:
+    // docs/performance.md)
+    m.settings.jacobianInterval = 0;
+    const double r1 = std::fabs(teeterAt(K::Ros2, 1e-3) - ref), r2 = std::fabs(teeterAt(K::Ros2, 5e-4) - ref);
+    std::printf("[ measured ] teeter at 0.5 s, error at 1 / 0.5 ms: ros2 %.3g / %.3g deg (ratio %.2f)\n", r1, r2, r1 / r2);
+    EXPECT_NEAR(r1 / r2, 4.0, 1.0);
+    EXPECT_EQ(rotorsim::integratorFromString("ros2"), K::Ros2);
+}
+
+/// models/bo105_hingeless.xml with 20 flap+lag segments per blade (and one aerodynamic station per segment).
+rotorsim::ModelDesc bo105With20Segments() {
+    std::ifstream in(rt::sourcePath("models/bo105_hingeless.xml"));
+    std::string x((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    for (const auto& [from, to] : {std::pair<std::string, std::string>{"segments=\"10\"", "segments=\"20\""},
+                                   {"<stations count=\"10\"/>", "<stations count=\"20\"/>"},
+                                   {"file=\"naca0012", "file=\"" + rt::sourcePath("models/naca0012")}}) {
+        const auto at = x.find(from);
+        EXPECT_NE(at, std::string::npos) << from;
+        if (at != std::string::npos) x.replace(at, from.size(), to);
+    }
+    return rotorsim::loadModelFromString(x, rt::sourcePath("models/bo105_20seg.xml"));
+}
+
+TEST(Integrators, RosenbrockW2HoldsTheStiffSegmentModes) {
+    // The 20-segment blade's highest segment flap mode, overdamped by the stiffness-proportional
+    // damping, is a real eigenvalue near -1e5 1/s (docs/performance.md, scaling): RK4 diverges at the
+    // 10-segment blade's 0.625 ms; the L-stable ROS2 must stay bounded there and converge at its order
+    // to RK4 at 0.025 ms (inside RK4's own bound of 0.026 ms, so the reference is stable).
+    const auto m = bo105With20Segments();
+    auto runTo = [&](rotorsim::IntegratorKind kind, double dt, double tEnd) {
+        rotorsim::SimulationOptions o;
+        o.useModelIntegrator = false;
+        o.integrator = kind;
+        o.dt = dt;
+        o.channels = {"fuselage/w_m_s", "rotor/main/blade[1]/segment[20]/flap_deg"};
+        rotorsim::Simulation sim(m, o);
+        sim.advanceTo(tEnd);
+        return std::make_pair(sim.getChannel("fuselage/w_m_s"), sim.getChannel("rotor/main/blade[1]/segment[20]/flap_deg"));
+    };
+    using K = rotorsim::IntegratorKind;
+    EXPECT_THROW(runTo(K::RK4, 6.25e-4, 0.1), rotorsim::DivergenceError);
+    constexpr double kEnd = 0.1; // [s], 0.7 revolutions
+    const auto ref = runTo(K::RK4, 2.5e-5, kEnd);
+    const auto a = runTo(K::Ros2, 6.25e-4, kEnd), b = runTo(K::Ros2, 3.125e-4, kEnd);
+    const double ea = std::fabs(a.first - ref.first), eb = std::fabs(b.first - ref.first);
+    std::printf("[ measured ] 20 segments at %.2f s: w %.9f m/s (RK4 0.025 ms), ros2 0.625 ms %.9f, 0.3125 ms %.9f (error ratio %.2f); "
+                "tip segment flap %.6f / %.6f / %.6f deg\n",
+                kEnd, ref.first, a.first, b.first, ea / eb, ref.second, a.second, b.second);
+    EXPECT_NEAR(ea / eb, 4.0, 1.0); // second order, no order reduction on the stiff modes
+    EXPECT_NEAR(a.second, ref.second, 0.05 * std::fabs(ref.second));
 }
 
 } // namespace

@@ -22,10 +22,12 @@ plugin::ComponentKind simulationKind() {
   <output channels="fuselage/*,rotor/main/omega_rad_s"/>
 </simulation>)";
     k.settings = {
-        {"@integrator", "", "rk4", "rk4, kutta3, heun2, rk3, see2 (also semi-explicit-euler2), rkmerson",
+        {"@integrator", "", "rk4", "rk4, kutta3, heun2, ros2, rk3, see2 (also semi-explicit-euler2), rkmerson",
          "fixed-step integrator: rk4 classic 4-stage Runge-Kutta, kutta3 Kutta's 3-stage third order, heun2 Heun's "
-         "2-stage second order (all three ours, with constraint projection); rk3 Simbody RungeKutta3; "
+         "2-stage second order, ros2 the L-stable 2-stage second-order Rosenbrock-W method of Verwer et al. 1999 "
+         "for stiff blade-segment modes (all four ours, with constraint projection); rk3 Simbody RungeKutta3; "
          "see2 Simbody SemiExplicitEuler2 (first order); rkmerson Simbody RungeKuttaMerson"},
+        {"jacobian_interval", "s", "0.1", ">= 0; 0 = every step", "ros2 only: simulated time between its forward-difference Jacobians"},
         {"dt", "s", "0.001", "> 0, not longer than a non-zero duration", "fixed step (rotorsim run --dt overrides it)"},
         {"duration", "s", "5", ">= 0", "default run length (rotorsim run --duration overrides it)"},
         {"gravity", "m/s^2", "9.80665", "any; 0 switches gravity off", "acceleration of gravity along ground +z (down)"},

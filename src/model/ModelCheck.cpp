@@ -369,6 +369,7 @@ const char* toString(IntegratorKind k) {
     case IntegratorKind::RKMerson: return "rkmerson";
     case IntegratorKind::Kutta3: return "kutta3";
     case IntegratorKind::Heun2: return "heun2";
+    case IntegratorKind::Ros2: return "ros2";
     }
     return "rk4";
 }
@@ -380,7 +381,8 @@ IntegratorKind integratorFromString(const std::string& s) {
     if (s == "rkmerson") return IntegratorKind::RKMerson;
     if (s == "kutta3") return IntegratorKind::Kutta3;
     if (s == "heun2") return IntegratorKind::Heun2;
-    throw UsageError("unknown integrator '" + s + "': expected rk4, kutta3, heun2, rk3, see2 or rkmerson");
+    if (s == "ros2") return IntegratorKind::Ros2;
+    throw UsageError("unknown integrator '" + s + "': expected rk4, kutta3, heun2, ros2, rk3, see2 or rkmerson");
 }
 
 } // namespace rotorsim

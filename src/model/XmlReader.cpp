@@ -582,6 +582,7 @@ void readSimulation(Elem& e, ModelDesc& model) {
     s.duration = e.quantity("duration", kTime, s.duration);
     s.gravity = e.quantity("gravity", kAccel, s.gravity);
     s.outputInterval = e.quantity("output_interval", kTime, 0.0);
+    s.jacobianInterval = e.quantity("jacobian_interval", kTime, s.jacobianInterval);
     // output directives: the CSV's columns, property globs (docs/model-format.md, the property tree)
     for (auto& o : e.children("output")) {
         s.outputs.push_back(o.nameAttr("channels"));
@@ -603,6 +604,7 @@ void readSimulation(Elem& e, ModelDesc& model) {
         e.fail("dt (" + xml::fmtNum(s.dt) + " s) is longer than the duration (" + xml::fmtNum(s.duration) +
                " s): no step would be taken");
     if (s.outputInterval < 0) e.fail("output_interval must not be negative (0 = every step)");
+    if (!(s.jacobianInterval >= 0)) e.fail("jacobian_interval must not be negative (0 = a Jacobian every step)");
     e.finish();
 }
 

@@ -361,7 +361,7 @@ struct BaileyRotorDesc {
     int sourceLine = 0;
 };
 
-enum class IntegratorKind { RK4, RK3, SemiExplicitEuler2, RKMerson, Kutta3, Heun2 };
+enum class IntegratorKind { RK4, RK3, SemiExplicitEuler2, RKMerson, Kutta3, Heun2, Ros2 };
 
 /// Bounds of every run (docs/model-format.md, "Limits"): a fixed step of at least 1 us (the elastic
 /// rotor's step is 1e-4 s; below 1 us a double's time loses the step after a day of simulated time)
@@ -374,6 +374,7 @@ struct SimulationSettings {
     double dt = 1e-3;          ///< fixed step [s]
     double duration = 5.0;     ///< default run length [s]
     IntegratorKind integrator = IntegratorKind::RK4;
+    double jacobianInterval = 0.1; ///< ros2: simulated time between its forward-difference Jacobians [s]
     double gravity = 9.80665;  ///< [m/s^2], along ground +z (down)
     double outputInterval = 0; ///< CSV row spacing [s]; 0 = every step
     std::vector<std::string> outputs; ///< <output channels="GLOB"/>: CSV columns (property globs); empty = the default set

@@ -33,6 +33,7 @@ public:
 /// normalise the free root's quaternion, apply prescribed motion.
 struct StepperNeeds {
     bool constraints = false, quaternions = false, motions = false;
+    double jacobianInterval = 0.1; ///< ros2: simulated time between Jacobians [s]
 };
 
 std::unique_ptr<Stepper> makeStepper(IntegratorKind kind, const SimTK::MultibodySystem& system, const StepperNeeds& needs);

@@ -142,6 +142,7 @@ Simulation::Simulation(const ModelDesc& model, const SimulationOptions& opts)
     StepperNeeds needs;
     for (const auto& p : im.asmb.parts) needs.quaternions = needs.quaternions || p.isFree;
     needs.constraints = im.asmb.hasConstraints();
+    needs.jacobianInterval = set.jacobianInterval;
     for (const auto& r : model.rotors) needs.motions = needs.motions || r.drive.mode == DriveMode::PrescribedSpeed;
     im.stepper = makeStepper(kind, im.asmb.system, needs);
     im.stepper->initialize(im.asmb.makeInitialState());
