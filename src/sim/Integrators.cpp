@@ -1,5 +1,9 @@
 #include "sim/Integrators.h"
 
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
 #include <vector>
 
 namespace rotorsim {
@@ -25,11 +29,12 @@ constexpr Tableau kKutta3{3, {0, 0.5, 1}, {{}, {0.5}, {-1, 2}}, {1, 4, 1}, 6};
 /// Heun's second-order method, the explicit trapezoidal rule [Hairer et al., II.1, eq. 1.7].
 constexpr Tableau kHeun2{2, {0, 1}, {{}, {1}}, {1, 1}, 2};
 
-/// Our own fixed-step explicit Runge-Kutta over y = (q, u, z), then the free root's quaternion
-/// normalised (or the constraints projected) and prescribed motion applied.
-class ExplicitRKStepper : public Stepper {
+/// What our own fixed-step methods share: the state, one derivative evaluation of y = (q, u, z), and
+/// the step's end (the free root's quaternion normalised or the constraints projected, prescribed
+/// motion applied).
+class OwnStepper : public Stepper {
 public:
-    ExplicitRKStepper(const MultibodySystem& sys, const StepperNeeds& n, const Tableau& t) : m_sys(sys), m_needs(n), m_t(t) {}
+    OwnStepper(const MultibodySystem& sys, const StepperNeeds& n) : m_sys(sys), m_needs(n) {}
     void initialize(const State& s) override {
         m_state = s;
         m_sys.realize(m_state, Stage::Velocity);
@@ -37,34 +42,10 @@ public:
     }
     const State& getState() const override { return m_state; }
     State& updState() override { return m_state; }
-    int getStagesPerStep() const override { return m_t.stages; }
     void setPrescribing(bool on) override { m_prescribe = on; }
 
-    void step(double h) override {
-        const double t0 = m_state.getTime();
-        m_y0 = m_state.getY();
-        // an output read since the last step (the stand's loads, an acceleration channel) has
-        // already evaluated the start state: its derivatives are k1, bit for bit
-        if (m_state.getSystemStage() >= Stage::Acceleration) m_k[0] = m_state.getYDot();
-        else eval(t0, m_y0, m_k[0]);
-        for (int i = 1; i < m_t.stages; ++i) {
-            m_tmp = m_y0;
-            for (int j = 0; j < i; ++j)
-                if (m_t.a[i][j] != 0) m_tmp += (m_t.a[i][j] * h) * m_k[j];
-            eval(t0 + m_t.c[i] * h, m_tmp, m_k[i]);
-        }
-        m_sum = m_t.bNum[0] * m_k[0];
-        for (int j = 1; j < m_t.stages; ++j) m_sum += m_t.bNum[j] * m_k[j];
-        m_tmp = m_y0 + (h / m_t.bDen) * m_sum;
-        m_state.setTime(t0 + h);
-        m_state.updY() = m_tmp;
-        if (m_needs.motions || m_prescribe) m_sys.prescribe(m_state);
-        if (m_needs.constraints) m_sys.project(m_state, kProjectionTolerance);
-        else if (m_needs.quaternions) normalizeQuaternions();
-        // realized to Velocity lazily, when a channel is read
-    }
-
-private:
+protected:
+    /// ydot = f(t, y); the state is left at (t, y), realized through Acceleration.
     void eval(double t, const Vector& y, Vector& ydot) {
         m_state.setTime(t);
         m_state.updY() = y;
@@ -72,7 +53,26 @@ private:
         m_sys.realize(m_state, Stage::Acceleration);
         ydot = m_state.getYDot();
     }
+    /// f at the start state: an output read since the last step (the stand's loads, an acceleration
+    /// channel) has already evaluated it, bit for bit.
+    void evalStart(Vector& ydot) {
+        if (m_state.getSystemStage() >= Stage::Acceleration) ydot = m_state.getYDot();
+        else eval(m_state.getTime(), m_state.getY(), ydot);
+    }
+    void finishStep(double t, const Vector& y) {
+        m_state.setTime(t);
+        m_state.updY() = y;
+        if (m_needs.motions || m_prescribe) m_sys.prescribe(m_state);
+        if (m_needs.constraints) m_sys.project(m_state, kProjectionTolerance);
+        else if (m_needs.quaternions) normalizeQuaternions();
+        // realized to Velocity lazily, when a channel is read
+    }
 
+    const MultibodySystem& m_sys;
+    StepperNeeds m_needs;
+    State m_state;
+
+private:
     /// The q index of each Free or Ball mobilizer's quaternion (its first four q in Simbody's
     /// layout); m_ownQuaternions false when another mobilizer also has one (Simbody's routine then).
     void findQuaternions() {
@@ -100,14 +100,133 @@ private:
         }
     }
 
-    const MultibodySystem& m_sys;
-    StepperNeeds m_needs;
     std::vector<int> m_quatQ;
     bool m_ownQuaternions = false;
     bool m_prescribe = false;
+};
+
+/// Our own fixed-step explicit Runge-Kutta over y = (q, u, z).
+class ExplicitRKStepper : public OwnStepper {
+public:
+    ExplicitRKStepper(const MultibodySystem& sys, const StepperNeeds& n, const Tableau& t) : OwnStepper(sys, n), m_t(t) {}
+    int getStagesPerStep() const override { return m_t.stages; }
+
+    /// The stage sums as plain loops over the contiguous vectors, each element in the same order of
+    /// operations as SimTK's vector expressions (bit for bit the same results), without their
+    /// temporaries and generic element access (8 % of the elastic Bo105's step: docs/performance.md).
+    void step(double h) override {
+        const double t0 = m_state.getTime();
+        m_y0 = m_state.getY();
+        const int n = m_y0.size();
+        m_tmp.resize(n);
+        m_sum.resize(n);
+        const double* y0 = m_y0.getContiguousScalarData();
+        double* tmp = m_tmp.updContiguousScalarData();
+        evalStart(m_k[0]);
+        for (int i = 1; i < m_t.stages; ++i) {
+            for (int e = 0; e < n; ++e) tmp[e] = y0[e];
+            for (int j = 0; j < i; ++j) {
+                if (m_t.a[i][j] == 0) continue;
+                const double c = m_t.a[i][j] * h;
+                const double* k = m_k[j].getContiguousScalarData();
+                for (int e = 0; e < n; ++e) tmp[e] += c * k[e];
+            }
+            eval(t0 + m_t.c[i] * h, m_tmp, m_k[i]);
+        }
+        double* sum = m_sum.updContiguousScalarData();
+        const double* k0 = m_k[0].getContiguousScalarData();
+        for (int e = 0; e < n; ++e) sum[e] = m_t.bNum[0] * k0[e];
+        for (int j = 1; j < m_t.stages; ++j) {
+            const double b = m_t.bNum[j];
+            const double* k = m_k[j].getContiguousScalarData();
+            for (int e = 0; e < n; ++e) sum[e] += b * k[e];
+        }
+        const double w = h / m_t.bDen;
+        for (int e = 0; e < n; ++e) tmp[e] = y0[e] + w * sum[e];
+        finishStep(t0 + h, m_tmp);
+    }
+
+private:
     Tableau m_t;
-    State m_state;
     Vector m_y0, m_k[4], m_sum, m_tmp;
+};
+
+/// The two-stage, second-order, L-stable Rosenbrock-W method ROS2 [Verwer, Spee, Blom & Hundsdorfer,
+/// "A second-order Rosenbrock method applied to photochemical dispersion problems", SIAM J. Sci.
+/// Comput. 20(4), 1999, eq. 2.2 with gamma = 1 + 1/sqrt(2)]:
+///   (I - gamma h W) k1 = f(t, y),  (I - gamma h W) k2 = f(t + h, y + h k1) - 2 k1,
+///   y+ = y + h (3/2 k1 + 1/2 k2).
+/// For stiff blade-segment modes (up to 1e5 1/s): the stability function tends to 0 as z -> -inf
+/// (L-stable), so no mode limits the step. A W-method keeps its order with any matrix W in place of
+/// the Jacobian; W is the whole system's Jacobian by forward differences, taken only every
+/// jacobianInterval of simulated time (and after initialize or a change of h). Measured
+/// (docs/performance.md): a W that leaves out the blades' coupling to the hub and airframe keeps the
+/// segment modes stable but loses the accuracy, and a W held over half a revolution of a two-bladed
+/// rotor (whose inertia seen by the airframe turns with it) lets the teeter response drift.
+class RosenbrockW2Stepper : public OwnStepper {
+public:
+    RosenbrockW2Stepper(const MultibodySystem& sys, const StepperNeeds& n) : OwnStepper(sys, n) {}
+    void initialize(const State& s) override {
+        OwnStepper::initialize(s);
+        m_h = 0; // a new W at the next step
+    }
+    int getStagesPerStep() const override { return 2; }
+
+    void step(double h) override {
+        const double t0 = m_state.getTime();
+        m_y0 = m_state.getY();
+        evalStart(m_f);
+        if (h != m_h || t0 >= m_nextJacobian || t0 < m_lastJacobian) refresh(t0, h);
+        solve(m_f, m_k1);
+        m_tmp = m_y0 + h * m_k1;
+        eval(t0 + h, m_tmp, m_f);
+        m_f -= 2.0 * m_k1;
+        solve(m_f, m_k2);
+        m_tmp = m_y0 + (1.5 * h) * m_k1 + (0.5 * h) * m_k2;
+        finishStep(t0 + h, m_tmp);
+    }
+
+private:
+    static constexpr double kGamma = 1.0 + 0.70710678118654752440; ///< 1 + 1/sqrt(2): L-stable
+    /// Forward-difference increment: sqrt(machine epsilon) relative, floor 1 (the states are radians,
+    /// metres, m/s and rad/s of order 1) [Dennis & Schnabel, Numerical Methods for Unconstrained
+    /// Optimization and Nonlinear Equations, 1983, sec. 5.4].
+    static constexpr double kRelIncrement = 1.4901161193847656e-8;
+
+    /// W = df/dy at (t0, y0) by forward differences, then the LU factors of I - gamma h W.
+    void refresh(double t0, double h) {
+        const int n = m_y0.size();
+        m_w.resize(n, n);
+        Vector yp = m_y0, fp;
+        for (int j = 0; j < n; ++j) {
+            const double dy = kRelIncrement * std::max(1.0, std::fabs(m_y0[j]));
+            yp[j] = m_y0[j] + dy;
+            eval(t0, yp, fp);
+            for (int i = 0; i < n; ++i) m_w(i, j) = (fp[i] - m_f[i]) / dy;
+            yp[j] = m_y0[j];
+        }
+        m_w *= -kGamma * h;
+        m_w.diagonal().array() += 1.0;
+        m_lu.compute(m_w);
+        m_h = h;
+        m_lastJacobian = t0;
+        m_nextJacobian = t0 + std::max(m_needs.jacobianInterval, 0.5 * h);
+    }
+    /// x = (I - gamma h W)^-1 rhs
+    void solve(const Vector& rhs, Vector& x) {
+        const int n = rhs.size();
+        m_rhs.resize(n);
+        for (int i = 0; i < n; ++i) m_rhs[i] = rhs[i];
+        m_sol = m_lu.solve(m_rhs);
+        x.resize(n);
+        for (int i = 0; i < n; ++i) x[i] = m_sol[i];
+    }
+
+    ::Eigen::MatrixXd m_w;
+    ::Eigen::PartialPivLU<::Eigen::MatrixXd> m_lu;
+    ::Eigen::VectorXd m_rhs, m_sol;
+    double m_h = 0, m_lastJacobian = 0, m_nextJacobian = 0;
+    Vector m_y0, m_f, m_k1, m_k2, m_tmp;
 };
 
 template <class Integ>
@@ -163,6 +282,7 @@ std::unique_ptr<Stepper> makeStepper(IntegratorKind kind, const MultibodySystem&
     case IntegratorKind::RK4: return std::make_unique<ExplicitRKStepper>(system, needs, kClassicRK4);
     case IntegratorKind::Kutta3: return std::make_unique<ExplicitRKStepper>(system, needs, kKutta3);
     case IntegratorKind::Heun2: return std::make_unique<ExplicitRKStepper>(system, needs, kHeun2);
+    case IntegratorKind::Ros2: return std::make_unique<RosenbrockW2Stepper>(system, needs);
     case IntegratorKind::RK3: return std::make_unique<SimbodyStepper<RungeKutta3Integrator>>(system, 3);
     case IntegratorKind::SemiExplicitEuler2: return std::make_unique<SimbodyStepper<SemiExplicitEuler2Integrator>>(system, 2);
     case IntegratorKind::RKMerson: return std::make_unique<SimbodyStepper<RungeKuttaMersonIntegrator>>(system, 5);
