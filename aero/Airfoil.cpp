@@ -44,6 +44,31 @@ TableAirfoil::TableAirfoil(std::vector<double> alpha, std::vector<double> mach, 
         for (auto& c : *t)
             if (c.size() != m_alpha.size()) throw std::invalid_argument("one coefficient per angle of attack needed");
     }
+    // bins as fine as the closest table angles, at most kMaxBins (closer points are then scanned)
+    constexpr size_t kMaxBins = 4096;
+    double closest = m_alpha.back() - m_alpha.front();
+    for (size_t i = 1; i < m_alpha.size(); ++i) closest = std::min(closest, m_alpha[i] - m_alpha[i - 1]);
+    const double span = m_alpha.back() - m_alpha.front();
+    const size_t bins = std::min(kMaxBins, static_cast<size_t>(std::ceil(span / closest)));
+    m_binScale = bins / span;
+    m_alphaBin.resize(bins);
+    for (size_t b = 0; b < bins; ++b) {
+        const double edge = m_alpha.front() + b / m_binScale;
+        const size_t i = static_cast<size_t>(std::upper_bound(m_alpha.begin(), m_alpha.end(), edge) - m_alpha.begin());
+        m_alphaBin[b] = static_cast<unsigned>(std::min(i == 0 ? 0 : i - 1, m_alpha.size() - 2));
+    }
+}
+
+/// The same i and f as bracket(m_alpha, a, ...): x[i] <= a < x[i+1] inside the table.
+void TableAirfoil::bracketAlpha(double a, size_t& i, double& f) const {
+    const auto& x = m_alpha;
+    if (a <= x.front()) { i = 0; f = 0; return; }
+    if (a >= x.back()) { i = x.size() - 2; f = 1; return; }
+    const size_t b = std::min(static_cast<size_t>((a - x.front()) * m_binScale), m_alphaBin.size() - 1);
+    i = m_alphaBin[b];
+    while (i > 0 && x[i] > a) --i; // a rounded below its bin's edge
+    while (i + 2 < x.size() && x[i + 1] <= a) ++i;
+    f = (a - x[i]) / (x[i + 1] - x[i]);
 }
 
 SectionCoefficients TableAirfoil::calc(double alpha, double mach) const {
@@ -55,7 +80,7 @@ SectionCoefficients TableAirfoil::calc(double alpha, double mach) const {
     }
     size_t ia, im;
     double fa, fm;
-    bracket(m_alpha, wrapAngle(alpha), ia, fa);
+    bracketAlpha(wrapAngle(alpha), ia, fa);
     bracket(m_mach, mach, im, fm);
     const size_t im1 = m_mach.size() > 1 ? im + 1 : im;
     auto bil = [&](const std::vector<std::vector<double>>& t) {

@@ -43,9 +43,15 @@ public:
     const std::vector<double>& getMach() const { return m_mach; }
 
 private:
+    void bracketAlpha(double a, size_t& i, double& f) const;
+
     std::vector<double> m_alpha, m_mach;
     std::vector<std::vector<double>> m_cl, m_cd, m_cm;
     std::string m_name;
+    /// Uniform bins over the angle range, each the index of the last table angle at or below the
+    /// bin's lower edge: the bracket is a short scan from there instead of a binary search.
+    std::vector<unsigned> m_alphaBin;
+    double m_binScale = 0; ///< bins per radian
 };
 
 struct LinearAirfoilParams {

@@ -7,11 +7,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <limits>
 #include <sstream>
 #include <utility>
+#include <vector>
 
 namespace {
 
@@ -147,6 +149,59 @@ TEST(Airfoil, EquationForm) {
         EXPECT_NEAR(c.cd, 0.008 + 2.0 * std::sin(alpha) * std::sin(alpha), 1e-12) << alpha;
     }
     EXPECT_NEAR(a.calc(rt::kPi, 0).cl, 0, 1e-12);
+}
+
+TEST(Airfoil, BinnedAngleLookupEqualsABinarySearch) {
+    // Equivalence check of the table's binned angle bracket (a speed change) against a plain binary
+    // search and the bilinear formula written out here: equal bit for bit at random angles, at every
+    // table angle and just beside it, on an uneven grid with a pair of angles 1e-9 rad apart.
+    std::vector<double> alpha{-rt::kPi};
+    for (double a = -0.5; a <= 0.5; a += 0.0173) alpha.push_back(a);
+    alpha.push_back(0.5 + 1e-9);
+    for (double a = 0.7; a < 3.1; a += 0.31) alpha.push_back(a);
+    alpha.push_back(rt::kPi);
+    const std::vector<double> mach{0.0, 0.4, 0.8};
+    std::vector<std::vector<double>> cl, cd, cm;
+    for (double m : mach) {
+        std::vector<double> l, d, c;
+        for (double a : alpha) {
+            l.push_back(std::sin(2 * a) * (1 + m));
+            d.push_back(0.01 + a * a * (1 + m * m));
+            c.push_back(-0.01 * std::cos(a) + m);
+        }
+        cl.push_back(l);
+        cd.push_back(d);
+        cm.push_back(c);
+    }
+    const rotorsim::aero::TableAirfoil t(alpha, mach, cl, cd, cm, "uneven");
+    auto reference = [&](double a, double m) {
+        auto bracket = [](const std::vector<double>& x, double v, size_t& i, double& f) {
+            if (v <= x.front()) { i = 0; f = 0; return; }
+            if (v >= x.back()) { i = x.size() - 2; f = 1; return; }
+            i = static_cast<size_t>(std::upper_bound(x.begin(), x.end(), v) - x.begin()) - 1;
+            f = (v - x[i]) / (x[i + 1] - x[i]);
+        };
+        size_t ia, im;
+        double fa, fm;
+        bracket(alpha, a, ia, fa);
+        bracket(mach, m, im, fm);
+        const double lo = cl[im][ia] + fa * (cl[im][ia + 1] - cl[im][ia]);
+        const double hi = cl[im + 1][ia] + fa * (cl[im + 1][ia + 1] - cl[im + 1][ia]);
+        return lo + fm * (hi - lo);
+    };
+    std::vector<double> probes;
+    for (double a : alpha) probes.insert(probes.end(), {a, std::nextafter(a, -10.0), std::nextafter(a, 10.0)});
+    unsigned seed = 12345;
+    for (int k = 0; k < 20000; ++k) {
+        seed = seed * 1103515245u + 12345u;
+        probes.push_back(-rt::kPi + 2 * rt::kPi * (seed % 1000003) / 1000003.0);
+    }
+    int mismatches = 0;
+    for (double a : probes) {
+        if (a < -rt::kPi || a >= rt::kPi) continue; // wrapped angles are another test's
+        if (t.calc(a, 0.3).cl != reference(a, 0.3)) ++mismatches;
+    }
+    EXPECT_EQ(mismatches, 0) << "of " << probes.size() << " angles";
 }
 
 } // namespace
