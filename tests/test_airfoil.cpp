@@ -157,6 +157,7 @@ TEST(Airfoil, BinnedAngleLookupEqualsABinarySearch) {
     // table angle and just beside it, on an uneven grid with a pair of angles 1e-9 rad apart.
     std::vector<double> alpha{-rt::kPi};
     for (double a = -0.5; a <= 0.5; a += 0.0173) alpha.push_back(a);
+    alpha.push_back(0.5); // then its neighbour 1e-9 rad away: the bins are capped, so scanned
     alpha.push_back(0.5 + 1e-9);
     for (double a = 0.7; a < 3.1; a += 0.31) alpha.push_back(a);
     alpha.push_back(rt::kPi);

@@ -141,6 +141,7 @@ namespace {
 // and lag only (elastic="flap lag"), so there is no torsion mode to compare; the feathering is the
 // swashplate's prescribed pitch.
 constexpr double kOwnStepModeTol = 0.01; // the speed issue's acceptance: 1 %
+constexpr int kSegments = 10;            // the model's <blade segments>, from r = 0.3 m to R = 4.91 m
 
 struct Modes {
     double flap1, flap2, lag1;
@@ -156,7 +157,7 @@ rotorsim::ModelDesc bo105OnStand() {
     }
     // flap: the tip-load shape plus a kink at mid-span (which also rings the second flap mode);
     // lag: the tip-load shape
-    const int n = 10;
+    const int n = kSegments;
     double prevF = 0, prevL = 0;
     for (int i = 0; i < n; ++i) {
         const double x = (i + 0.5) / n, shape = (3 * x * x - x * x * x) / 2; // tip deflection 1 at x = 1
@@ -179,12 +180,12 @@ Modes bladeModes(const rotorsim::ModelDesc& m, bool ownStep, const Modes* ref) {
         o.dt = 2.5e-4;
     }
     rotorsim::Simulation sim(m, o);
+    const double span = (4.91 - 0.3) / kSegments; // segment length [m]
     std::vector<double> t, flap, lag;
-    const double span = 4.61 / 10; // segment length [m]: (4.91 - 0.3) / 10
     while (sim.getTime() < 3.0) {
         sim.advanceTo(sim.getTime() + 1e-3);
         double a = 0, b = 0, wf = 0, wl = 0;
-        for (int i = 1; i <= 10; ++i) {
+        for (int i = 1; i <= kSegments; ++i) {
             const std::string seg = "rotor/main/blade[1]/segment[" + std::to_string(i) + "]/";
             a += sim.getProperty(seg + "flap_deg") * rt::kPi / 180;
             b += sim.getProperty(seg + "lag_deg") * rt::kPi / 180;
@@ -195,7 +196,7 @@ Modes bladeModes(const rotorsim::ModelDesc& m, bool ownStep, const Modes* ref) {
         flap.push_back(wf);
         lag.push_back(wl);
     }
-    const double W = 44.4; // rated speed [rad/s]
+    const double W = m.rotors.front().speed; // rated [rad/s]
     auto peak = [&](const std::vector<double>& y, double lo, double hi, double refW) {
         return ref ? rt::refinedDftPeak(t, y, 0.9 * refW, 1.1 * refW) : rt::refinedDftPeak(t, y, lo * W, hi * W);
     };
@@ -207,10 +208,11 @@ TEST(BeamFrequency, ShippedElasticRotorKeepsItsModesAtItsOwnStep) {
     const auto m = bo105OnStand();
     const Modes ref = bladeModes(m, false, nullptr);
     const Modes own = bladeModes(m, true, &ref);
+    const double W = m.rotors.front().speed; // rated [rad/s]
     std::printf("[ measured ] bo105_hingeless on the stand (%s, %.6g s) vs RK4 0.25 ms: flap 1 %.4f / %.4f rad/s (%.2f/rev), "
                 "flap 2 %.4f / %.4f (%.2f/rev), lag 1 %.4f / %.4f (%.2f/rev)\n",
-                rotorsim::toString(m.settings.integrator), m.settings.dt, own.flap1, ref.flap1, ref.flap1 / 44.4, own.flap2, ref.flap2,
-                ref.flap2 / 44.4, own.lag1, ref.lag1, ref.lag1 / 44.4);
+                rotorsim::toString(m.settings.integrator), m.settings.dt, own.flap1, ref.flap1, ref.flap1 / W, own.flap2, ref.flap2,
+                ref.flap2 / W, own.lag1, ref.lag1, ref.lag1 / W);
     EXPECT_NEAR(own.flap1 / ref.flap1, 1.0, kOwnStepModeTol);
     EXPECT_NEAR(own.flap2 / ref.flap2, 1.0, kOwnStepModeTol);
     EXPECT_NEAR(own.lag1 / ref.lag1, 1.0, kOwnStepModeTol);
