@@ -2,10 +2,13 @@
 """The accuracy table of a model's own step and integrator (docs/performance.md, "The seed's rates").
 
     bench/accuracy.py MODEL SCRIPT --speed-kt V [--rotorsim build/rotorsim] [--ref-dt 0.00025]
-                      [--case NAME:INTEGRATOR:DT ...] [--json OUT]
+                      [--case NAME:INTEGRATOR:DT[:DIVISOR] ...] [--slow-systems "engines flight_controls"]
+                      [--json OUT]
 
 For the reference (RK4 at --ref-dt) and each case (default: the model's own integrator and step), the
-model file is copied beside itself with its <simulation integrator> and <dt> replaced, then
+model file is copied beside itself with its <simulation integrator> and <dt> replaced (and, for a case
+with a DIVISOR and always for the reference, its <slow_systems> multi-rate element set to that divisor:
+the reference runs every system at its step), then
   - `rotorsim trim COPY --speed-kt V --json` gives the trim quantities, compared with the
     reference's: controls and attitudes within 0.05 deg, power within 0.5 %;
   - `rotorsim fly COPY SCRIPT'` (SCRIPT with <run dt> set to the case's step and output at every
@@ -42,12 +45,17 @@ RESPONSE_CHANNELS = re.compile(r"^fuselage/(p|q|r)_deg_s$|^fuselage/(phi|theta|p
 OMEGA = "rotor/main/omega_rad_s"
 
 
-def model_copy(model, integrator, dt, tag, workdir):
+def model_copy(model, integrator, dt, tag, workdir, divisor=None, slow_systems=None):
     text = open(model).read()
     text, n1 = re.subn(r'(<simulation[^>]*integrator=")[^"]*(")', r"\g<1>%s\g<2>" % integrator, text, count=1)
     text, n2 = re.subn(r'<dt value="[^"]*" unit="s"/>', '<dt value="%.17g" unit="s"/>' % dt, text, count=1)
     if n1 != 1 or n2 != 1:
         sys.exit("accuracy.py: %s: no <simulation integrator=...> or <dt value=... unit=\"s\"/> to replace" % model)
+    # multi-rate: the case's divisor (None: the model's own); the reference runs every system at its step
+    if divisor is not None:
+        text = re.sub(r'<slow_systems[^>]*/>', "", text)
+        if divisor > 1:
+            text = text.replace("</simulation>", '  <slow_systems divisor="%d" systems="%s"/>\n  </simulation>' % (divisor, slow_systems), 1)
     # beside the model's own tables (file="..." is read relative to the model file), in the work directory
     d = os.path.join(workdir, "model")
     os.makedirs(d, exist_ok=True)
@@ -86,8 +94,8 @@ def revolution_mean(t, x, period):
     return np.where(width > 0, (c - clo) / np.where(width > 0, width, 1), x)
 
 
-def run_case(exe, model, script, speed, integrator, dt, tag, workdir):
-    copy = model_copy(model, integrator, dt, tag, workdir)
+def run_case(exe, model, script, speed, integrator, dt, tag, workdir, divisor=None, slow_systems=None):
+    copy = model_copy(model, integrator, dt, tag, workdir, divisor, slow_systems)
     try:
         trim = json.loads(subprocess.run([exe, "trim", copy, "--speed-kt", str(speed), "--json"], check=True,
                                          capture_output=True, text=True).stdout)
@@ -144,7 +152,11 @@ def main():
     ap.add_argument("--speed-kt", type=float, required=True)
     ap.add_argument("--rotorsim", default="build/rotorsim")
     ap.add_argument("--ref-dt", type=float, default=0.00025)
-    ap.add_argument("--case", action="append", default=[], help="NAME:INTEGRATOR:DT")
+    ap.add_argument("--case", action="append", default=[],
+                    help="NAME:INTEGRATOR:DT[:DIVISOR] (DIVISOR: <slow_systems divisor>, 1 = every system at DT; "
+                         "default the model's own)")
+    ap.add_argument("--slow-systems", default="engines flight_controls",
+                    help="the systems a case's DIVISOR puts at the slow rate where the model has no <slow_systems>")
     ap.add_argument("--json")
     ap.add_argument("--keep", help="write the runs into this directory and keep them")
     a = ap.parse_args()
@@ -155,13 +167,17 @@ def main():
     with tempfile.TemporaryDirectory() as tmp:
         work = a.keep or tmp
         os.makedirs(work, exist_ok=True)
-        ref_trim, ref_run = run_case(a.rotorsim, a.model, a.script, a.speed_kt, "rk4", a.ref_dt, "ref", work)
+        ref_trim, ref_run = run_case(a.rotorsim, a.model, a.script, a.speed_kt, "rk4", a.ref_dt, "ref", work, 1)
         report = {"model": a.model, "script": a.script, "speed_kt": a.speed_kt,
                   "reference": {"integrator": "rk4", "dt_s": a.ref_dt, "trim": {k: ref_trim[k] for k in TRIM_ANGLES + ["power_W"]}},
                   "cases": []}
-        for name, integ, dt in cases:
-            trim, run = run_case(a.rotorsim, a.model, a.script, a.speed_kt, integ, float(dt), name, work)
+        for case in cases:
+            name, integ, dt = case[:3]
+            div = int(case[3]) if len(case) > 3 else None
+            trim, run = run_case(a.rotorsim, a.model, a.script, a.speed_kt, integ, float(dt), name, work, div, a.slow_systems)
             c = {"name": name, "integrator": integ, "dt_s": float(dt)}
+            if div is not None:
+                c["slow_divisor"] = div
             c.update(compare(ref_trim, ref_run, trim, run))
             report["cases"].append(c)
     print(json.dumps(report, indent=1))

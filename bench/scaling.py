@@ -32,6 +32,10 @@ def grid(kind):
 def gen(out, kind):
     src = open(SRC).read()
     assert src.count('blades="4"') == 1 and src.count('segments="10"') == 1
+    # the scaling table is RK4's (its stable-step ladder and the linear model's RK4 bound), whatever
+    # integrator the shipped model uses (rk3x since session 10)
+    src, n = re.subn(r'(<simulation[^>]*integrator=")[^"]*(")', r"\g<1>rk4\g<2>", src, count=1)
+    assert n == 1
     for b, s in grid(kind):
         t = src.replace('blades="4"', 'blades="%d"' % b).replace('segments="10"', 'segments="%d"' % s)
         t = t.replace('name="bo105_hingeless"', 'name="bo105_%dx%d"' % (b, s))

@@ -16,12 +16,16 @@
      uniform EI_flap = 3.0e4 N m^2 puts the first rotating flap frequency near
      Padfield's lambda_beta = 1.117/rev; EI_lag = 1.4e5 N m^2 puts the first lag
      mode near 0.65/rev (soft in-plane). Stiffness-proportional damping 1e-3 s.
-     RK4 is stable with this structure up to 0.8 ms in hover (10 s) and 0.9 ms at 50 m/s with 12 deg
-     collective (6 s), and diverges at 1 ms (the stiffest segment modes); 0.625 ms (1.6 deg of azimuth
-     per step) keeps a 1.28x margin to the hover limit. -->
+     The step is limited by the highest segment flap mode, overdamped by the structural damping, whose
+     eigenvalue sits on the negative real axis (docs/performance.md, "Scaling"): RK4 (interval 2.785
+     there) keeps its blade states bounded to 0.625 ms and not at 0.8 ms; rk3x, a four-stage
+     third-order method with the interval 6.0 on that axis, to 1.5 ms and not at 1.6 ms (the linear
+     blade model predicts 1.56 ms). The model runs rk3x at 1/840 s (14 steps per 60 Hz frame, 1.19 ms,
+     3.0 deg of azimuth per step), 0.76 of that limit, at half RK4's evaluations per second
+     (docs/performance.md, "The elastic rotor at rk3x"). -->
 <rotorsim name="bo105_hingeless" version="1">
-  <simulation integrator="rk4">
-    <dt value="0.000625" unit="s"/>
+  <simulation integrator="rk3x">
+    <dt value="0.0011904761904761906" unit="s"/>
     <duration value="3" unit="s"/>
     <output_interval value="0.01" unit="s"/>
   </simulation>

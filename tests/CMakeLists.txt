@@ -43,6 +43,7 @@ set(ROTORSIM_TESTS
   test_batch
   test_threads
   test_reliability
+  test_multirate
 )
 # tests that fly the 2-DOF example plugin's model: the plugin from the tree's plugin directory
 set(ROTORSIM_TEST_PLUGIN_DIR ${CMAKE_BINARY_DIR}/plugins)

@@ -53,7 +53,7 @@ TEST(Cli, BenchPrintsJson) {
 TEST(Cli, DivergenceStopsWithTimeAndVariableAndKeepsCsv) {
     const std::string out = tmp("rotorsim_cli_div.csv");
     fs::remove(out);
-    // the elastic rotor at 6.4x its step (0.625 ms; RK4 diverges from 1 ms)
+    // the elastic rotor at 3.4x its step (1/840 s with rk3x, whose blade modes stay bounded to 1.5 ms)
     const auto r = rt::runCommand(cli() + " run " + rt::sourcePath("models/bo105_hingeless.xml") +
                                   " --dt 0.004 --duration 2 --output-interval 0 --out " + out);
     EXPECT_EQ(r.exitCode, 3) << r.out;

@@ -35,6 +35,9 @@ void checkConservation(rotorsim::ModelDesc model, double duration, double dt, co
     model.initial.angularVelocity = {0.05, -0.03, 0.02};
     rotorsim::SimulationOptions opts;
     opts.dt = dt;
+    // the structure's conservation, not a model's integrator: RK4 at a step that resolves the modes
+    opts.useModelIntegrator = false;
+    opts.integrator = rotorsim::IntegratorKind::RK4;
     rotorsim::Simulation sim(model, opts);
     const double e0 = sim.calcTotalEnergy();
     const rotorsim::Vec3 h0 = sim.calcAngularMomentum();
@@ -67,8 +70,8 @@ TEST(Conservation, TeeteringRotorExplicitTree) {
 
 TEST(Conservation, ElasticHingelessRotor) {
     auto m = rotorsim::loadModel(rt::sourcePath("models/bo105_hingeless.xml"));
-    // at the model's own 0.25 ms step RK4 damps the fastest segment modes (~8e3 rad/s) enough to
-    // drift ~9e-5 in 2 s; half that step resolves them and isolates the dynamics from the integrator
+    // at 0.25 ms RK4 damps the fastest segment modes (~8e3 rad/s) enough to drift ~9e-5 in 2 s; half
+    // that step resolves them and isolates the dynamics from the integrator
     checkConservation(m, 2.0, 1.25e-4, "bo105 4x10 flap+lag segments");
 }
 

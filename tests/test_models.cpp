@@ -201,6 +201,11 @@ TEST(Integrators, OwnExplicitMethodsHaveTheirOrder) {
     EXPECT_NEAR(k1 / k2, 8.0, 2.0);
     EXPECT_NEAR(h1 / h2, 4.0, 1.0);
     EXPECT_EQ(rotorsim::integratorFromString("kutta3"), K::Kutta3);
+    // rk3x: third order too (its tableau satisfies the four conditions of order 3)
+    const double x1 = std::fabs(teeterAt(K::Rk3x, 1e-3) - ref), x2 = std::fabs(teeterAt(K::Rk3x, 5e-4) - ref);
+    std::printf("[ measured ] teeter at 0.5 s, error at 1 / 0.5 ms: rk3x %.3g / %.3g deg (ratio %.2f)\n", x1, x2, x1 / x2);
+    EXPECT_NEAR(x1 / x2, 8.0, 2.0);
+    EXPECT_EQ(rotorsim::integratorFromString("rk3x"), K::Rk3x);
     EXPECT_STREQ(rotorsim::toString(K::Heun2), "heun2");
     // the Rosenbrock method ROS2 is second order [Verwer et al. 1999, sec. 2], here with its
     // Jacobian at every step (a W held over half a revolution of this two-bladed rotor drifts:
@@ -224,6 +229,38 @@ rotorsim::ModelDesc bo105With20Segments() {
         if (at != std::string::npos) x.replace(at, from.size(), to);
     }
     return rotorsim::loadModelFromString(x, rt::sourcePath("models/bo105_20seg.xml"));
+}
+
+TEST(Integrators, Rk3xDoublesTheStepOnTheOverdampedSegmentModes) {
+    // The 10-segment blade's step-limiting eigenvalue is real (the highest segment flap mode, overdamped:
+    // -3847 1/s in the linear blade model of bench/scaling.py): RK4's interval on the negative real axis,
+    // 2.785, bounds h at 0.72 ms, rk3x's, 6.0 (R(z) = 1 + z + z^2/2 + z^3/6 + z^4/54), at 1.56 ms. On
+    // the model (aerodynamics, hub and airframe included): RK4 at 0.8 ms leaves the blade rates
+    // growing, rk3x at 1.5 ms (past 2x RK4's bound) keeps them at their 0.625 ms values.
+    const auto m = rotorsim::loadModel(rt::sourcePath("models/bo105_hingeless.xml"));
+    auto largestRate = [&](rotorsim::IntegratorKind kind, double dt) {
+        rotorsim::SimulationOptions o;
+        o.useModelIntegrator = false;
+        o.integrator = kind;
+        o.dt = dt;
+        o.channels = {"rotor/main/blade*/segment*/flap_rate_deg_s"};
+        rotorsim::Simulation sim(m, o);
+        double w = 0;
+        while (sim.getTime() < 2.0) {
+            sim.advanceTo(sim.getTime() + 0.01);
+            for (double v : sim.getChannels()) w = std::max(w, std::fabs(v));
+        }
+        return w * rt::kPi / 180;
+    };
+    using K = rotorsim::IntegratorKind;
+    const double rk4Own = largestRate(K::RK4, 6.25e-4), rk4Long = largestRate(K::RK4, 8e-4), x = largestRate(K::Rk3x, 1.5e-3);
+    std::printf("[ measured ] largest segment flap rate over 2 s: RK4 0.625 ms %.3f rad/s, RK4 0.8 ms %.3f, rk3x 1.5 ms %.3f\n", rk4Own,
+                rk4Long, x);
+    constexpr double kBounded = 50.0; // [rad/s] the scaling section's bounded-state limit (10x a 5 deg 1/rev flap rate)
+    EXPECT_LT(rk4Own, kBounded);
+    EXPECT_GT(rk4Long, kBounded);
+    EXPECT_LT(x, kBounded);
+    EXPECT_NEAR(x, rk4Own, 0.05 * rk4Own);
 }
 
 TEST(Integrators, RosenbrockW2HoldsTheStiffSegmentModes) {

@@ -111,7 +111,7 @@ void addModelOptions(CLI::App* c, Common& o) {
 
 void addRunOptions(CLI::App* c, Common& o) {
     c->add_option("--dt", o.dt, "fixed step [s] (default: the model's, else 0.001)");
-    c->add_option("--integrator", o.integrator, "rk4, kutta3, heun2, ros2, rk3, see2 (semi-explicit Euler 2) or rkmerson");
+    c->add_option("--integrator", o.integrator, "rk4, kutta3, rk3x, heun2, ros2, rk3, see2 (semi-explicit Euler 2) or rkmerson");
     c->add_option("--output-interval", o.outInterval, "CSV row spacing [s] (default: the model's, 0 = every step)");
     c->add_option("--set", o.sets, "write a property: PROP=VALUE (at the start) or PROP=VALUE@TIME; repeatable");
     c->add_option("--channels", o.channels, "CSV columns: property globs, e.g. 'fuselage/*,rotor/main/*' (repeatable)");
@@ -497,7 +497,7 @@ int main(int argc, char** argv) {
     addModelOptions(bench, o);
     bench->add_option("--duration", o.duration, "simulated time [s] (default 2)");
     bench->add_option("--dt", o.dt, "fixed step [s]");
-    bench->add_option("--integrator", o.integrator, "rk4, kutta3, heun2, ros2, rk3, see2 or rkmerson");
+    bench->add_option("--integrator", o.integrator, "rk4, kutta3, rk3x, heun2, ros2, rk3, see2 or rkmerson");
     bench->add_option("--warmup", o.warmup, "simulated time run before timing starts [s] (default 0.05; e.g. 30 to time a "
                                             "helicopter that starts on the ground after its rotor run-up)");
     bench->add_flag("--json", o.json, "print one JSON object");

@@ -97,6 +97,9 @@ public:
         const auto rates = m_fcs.calcActuatorRates(act, calcInputs(s, P), calcSettings(P));
         for (int i = 0; i < 4; ++i) plugin::StateBlock::at(zdot, m_z, i) = rates[i];
     }
+    // multi-rate: the actuators (and the laws that drive them) are all slow; nothing stays fast
+    const char* getSlowGroup() const override { return "flight_controls"; }
+    double getSlowTimeConstant(const State&) const override { return m_d.actuatorTimeConstant; }
     // the actuators start where the pilot's positions command them, at rest (no rates)
     void initializeState(State& s) const override {
         const auto& P = m_pilot[0].values(s);

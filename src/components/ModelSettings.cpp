@@ -22,13 +22,22 @@ plugin::ComponentKind simulationKind() {
   <output channels="fuselage/*,rotor/main/omega_rad_s"/>
 </simulation>)";
     k.settings = {
-        {"@integrator", "", "rk4", "rk4, kutta3, heun2, ros2, rk3, see2 (also semi-explicit-euler2), rkmerson",
-         "fixed-step integrator: rk4 classic 4-stage Runge-Kutta, kutta3 Kutta's 3-stage third order, heun2 Heun's "
+        {"@integrator", "", "rk4", "rk4, kutta3, rk3x, heun2, ros2, rk3, see2 (also semi-explicit-euler2), rkmerson",
+         "fixed-step integrator: rk4 classic 4-stage Runge-Kutta, kutta3 Kutta's 3-stage third order, rk3x a 4-stage third-order "
+         "method with twice RK4's stability interval on the negative real axis (6.0 against 2.785: stiff, overdamped blade-segment "
+         "modes), heun2 Heun's "
          "2-stage second order, ros2 the L-stable 2-stage second-order Rosenbrock-W method of Verwer et al. 1999 "
-         "for stiff blade-segment modes (all four ours, with constraint projection); rk3 Simbody RungeKutta3; "
+         "for stiff blade-segment modes (all five ours, with constraint projection); rk3 Simbody RungeKutta3; "
          "see2 Simbody SemiExplicitEuler2 (first order); rkmerson Simbody RungeKuttaMerson"},
         {"jacobian_interval", "s", "0.1", ">= 0; 0 = every step", "ros2 only: simulated time between its forward-difference Jacobians"},
         {"dt", "s", "0.001", "> 0, not longer than a non-zero duration", "fixed step (rotorsim run --dt overrides it)"},
+        {"slow_systems/@divisor", "", "none: every system at dt", "1 .. 1000 (1 = every system at dt)",
+         "multi-rate: the named systems' states advance once per divisor steps, their derivatives sampled at the slow step's "
+         "start and held at the Adams-Bashforth 2 rate over it; the slow step must be shorter than their shortest time constant; "
+         "rk4, kutta3, rk3x, heun2 or ros2 only"},
+        {"slow_systems/@systems", "", "required", "engines, flight_controls (space separated)",
+         "engines: fuel control, gas generator, torque lag and governor (turboshaft), manifold and governor (piston), the turbine "
+         "or crankshaft speed staying at dt; flight_controls: the flight control system's actuators and the stabilator"},
         {"duration", "s", "5", ">= 0", "default run length (rotorsim run --duration overrides it)"},
         {"gravity", "m/s^2", "9.80665", "any; 0 switches gravity off", "acceleration of gravity along ground +z (down)"},
         {"output_interval", "s", "0 (every step)", ">= 0", "CSV row spacing"},

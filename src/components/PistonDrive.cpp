@@ -115,6 +115,21 @@ public:
         plugin::StateBlock::at(zdot, m_z, 1) = v.rates.manifoldPressure;
         plugin::StateBlock::at(zdot, m_z, 2) = v.rates.governorIntegral;
     }
+    // multi-rate: the manifold filling and the governor's integral slow; the crankshaft speed, coupled
+    // to the rotor through the sprag clutch (a stiff coupling), at the model's step
+    const char* getSlowGroup() const override { return "engines"; }
+    std::vector<int> getFastStateIndices() const override { return {m_z.start()}; }
+    void calcFastStateDerivatives(const State& s, Vector& zdot) const override {
+        const Eval& v = eval(s);
+        plugin::StateBlock::at(zdot, m_z, 0) = (v.shaftTorque + v.starterTorque - v.clutchTorque) / m_d.engine.inertia;
+    }
+    /// The manifold's filling time constant at the current speed, and at least at the rated speed
+    /// (it shortens as the speed rises).
+    double getSlowTimeConstant(const State& s) const override {
+        const auto& P = m_mode.values(s);
+        const systems::PistonEngine e = makeEngine(P);
+        return std::min(e.manifoldTimeConstant(m_z.get(s, 0)), e.manifoldTimeConstant(m_d.engine.ratedSpeed));
+    }
     void initializeState(State& s) const override;
     void checkStep(double dt, const State& s, std::vector<std::string>& w) const override {
         if (m_model->findPart(m_r.hubPart)->joint.type != JointType::Pin) return;

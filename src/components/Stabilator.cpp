@@ -125,6 +125,9 @@ public:
         const double rate = (calcCommand(s, true) - delta) / m_d.timeConstant;
         plugin::StateBlock::at(zdot, m_z, 0) = clampD(rate, -m_d.rateLimit, m_d.rateLimit);
     }
+    // multi-rate: an automatic flight control (GenHel's stabilator control system)
+    const char* getSlowGroup() const override { return "flight_controls"; }
+    double getSlowTimeConstant(const State&) const override { return m_d.timeConstant; }
     void initializeState(State& s) const override {
         m_matter->getSystem().realize(s, Stage::Velocity); // components before may have moved q, u
         m_z.set(s, 0, calcCommand(s, false));

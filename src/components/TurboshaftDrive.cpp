@@ -225,6 +225,22 @@ public:
         m_rotor->hub.applyTorque(*m_matter, s, calcHubTorque(s), mobilityForces);
     }
 
+    /// d(turbine speed)/dt of engine k: J_t dw_t/dt = Q_t - Q_loss - Q_c.
+    double turbineAcceleration(const std::vector<double>& P, const Vector& z, int k, double omega, const AirRatio& a) const {
+        const auto& en = m_d.engines[static_cast<size_t>(k)];
+        const int i = kPerEngine * k;
+        const bool failed = m_failed[static_cast<size_t>(k)].in(P) != 0;
+        const double ng = m_z.in(z, i + 1), x = m_z.in(z, i + 2), wt = m_z.in(z, i + 3);
+        const double rated = m_ratedTorque[static_cast<size_t>(k)].in(P);
+        const double ngc = std::max(ng, 0.2);
+        const double T2 = en.torqueLag / ngc, T1 = en.torqueLead / ngc;
+        const double qs = failed ? 0.0 : staticTorque(rated, en, ng, wt, a);
+        const double qt = x + (T1 / T2) * (qs - x);
+        const double qc = clutchTorque(m_clutch[static_cast<size_t>(k)].in(P), wt - m_d.gearRatio * omega); // the torque the hub receives
+        const double ql = turbineLossTorque(rated, en, wt, a);
+        return (qt - ql - qc) / en.turbineInertia;
+    }
+
     void calcStateDerivatives(const State& s, Vector& zdot) const override {
         const auto& P = m_mode.values(s);
         const auto& z = m_z.values(s);
@@ -246,17 +262,43 @@ public:
             const double rated = m_ratedTorque[k].in(P);
             const double cmd = failed ? 0.0 : wfCommand(s, P, omega, integral, wfMax(P, static_cast<int>(k), wt, a));
             const double ngc = std::max(ng, 0.2);
-            const double T2 = en.torqueLag / ngc, T1 = en.torqueLead / ngc;
+            const double T2 = en.torqueLag / ngc;
             const double qs = failed ? 0.0 : staticTorque(rated, en, ng, wt, a);
-            const double qt = x + (T1 / T2) * (qs - x);
-            const double qc = clutchTorque(m_clutch[k].in(P), wt - m_d.gearRatio * omega); // the torque the hub receives
             const double ngTarget = failed ? 0.0 : ngSteady(en, wf, a);
             plugin::StateBlock::at(zdot, m_z, i) = (cmd - wf) / en.fuelLag;
             plugin::StateBlock::at(zdot, m_z, i + 1) = (ngTarget - ng) / (en.ggTimeConstant / ngc);
             plugin::StateBlock::at(zdot, m_z, i + 2) = (qs - x) / T2;
-            const double ql = turbineLossTorque(rated, en, wt, a);
-            plugin::StateBlock::at(zdot, m_z, i + 3) = (qt - ql - qc) / en.turbineInertia;
+            plugin::StateBlock::at(zdot, m_z, i + 3) = turbineAcceleration(P, z, static_cast<int>(k), omega, a);
         }
+    }
+
+    // multi-rate: fuel control, gas generator, torque lag and governor slow; the power turbines,
+    // coupled to the rotor through the freewheels (a stiff coupling), at the model's step
+    const char* getSlowGroup() const override { return "engines"; }
+    std::vector<int> getFastStateIndices() const override {
+        std::vector<int> fast;
+        for (size_t k = 0; k < m_d.engines.size(); ++k) fast.push_back(m_z.start() + kPerEngine * static_cast<int>(k) + 3);
+        return fast;
+    }
+    void calcFastStateDerivatives(const State& s, Vector& zdot) const override {
+        const auto& P = m_mode.values(s);
+        const auto& z = m_z.values(s);
+        const double omega = m_rotor->hub.getU(*m_matter, s);
+        const AirRatio a = calcAirRatio(s);
+        for (size_t k = 0; k < m_d.engines.size(); ++k)
+            plugin::StateBlock::at(zdot, m_z, kPerEngine * static_cast<int>(k) + 3) = turbineAcceleration(P, z, static_cast<int>(k), omega, a);
+    }
+    /// The fuel lag, the gas generator's tau_g100 / Ng and the torque lag T2 at Ng (Ng at least 0.2 as in
+    /// the equations, and at least 1: the time constants at the highest rated speed).
+    double getSlowTimeConstant(const State& s) const override {
+        const auto& z = m_z.values(s);
+        double tau = HUGE_VAL;
+        for (size_t k = 0; k < m_d.engines.size(); ++k) {
+            const auto& en = m_d.engines[k];
+            const double ngc = std::max({m_z.in(z, kPerEngine * static_cast<int>(k) + 1), 0.2, en.maxNg});
+            tau = std::min({tau, en.fuelLag, en.ggTimeConstant / ngc, en.torqueLag / ngc});
+        }
+        return tau;
     }
 
     void initializeState(State& s) const override {

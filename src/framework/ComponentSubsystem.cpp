@@ -1,5 +1,10 @@
 #include "framework/ComponentSubsystem.h"
 
+#include "rotorsim/Error.h"
+
+#include <algorithm>
+#include <cmath>
+
 namespace rotorsim::framework {
 
 using namespace SimTK;
@@ -8,10 +13,25 @@ struct ComponentSubsystem::Data {
     const std::vector<std::unique_ptr<plugin::Component>>* components = nullptr;
     std::vector<double> initialParams;
     std::vector<std::string> zNames;
+    std::vector<const plugin::Component*> zOwner; ///< per z index
     std::vector<const plugin::Component*> stateOwners; ///< components with states, in order
     SubsystemIndex index;
     DiscreteVariableIndex paramsVar;
     int numDiscrete = 0; ///< discrete variables of this subsystem: the parameters', then the components'
+    // multi-rate
+    int divisor = 1;                                  ///< model steps per slow step; 1 = none
+    std::vector<const plugin::Component*> slowOwners; ///< state owners of the selected slow groups
+    std::vector<int> slowZ;                           ///< z indices advanced at the slow step
+    DiscreteVariableIndex heldVar, phaseVar;
+    std::vector<const plugin::Component*> paramOwner; ///< per parameter: the component that bound it
+    std::vector<bool> slowParam;                      ///< per parameter: read by a slow system (a change restarts its slow step)
+};
+
+/// The slow states' held derivatives, kept in the State (a copy or snapshot carries them).
+struct SlowRates {
+    bool active = false;      ///< held values in use (from the first slow step of a run on)
+    bool hasPrevious = false; ///< previous sample valid (Adams-Bashforth 2; else Euler)
+    Vector held, previous;    ///< per slow state: the rate held over the slow step, the last sample
 };
 
 namespace {
@@ -25,6 +45,9 @@ public:
         m_d->index = getMySubsystemIndex();
         allocateZ(s, Vector(static_cast<int>(m_d->zNames.size()), 0.0));
         m_d->paramsVar = allocateDiscreteVariable(s, Stage::Instance, new Value<std::vector<double>>(m_d->initialParams));
+        // the held rates change only zdot (Acceleration); the phase changes nothing computed
+        m_d->heldVar = allocateDiscreteVariable(s, Stage::Acceleration, new Value<SlowRates>());
+        m_d->phaseVar = allocateDiscreteVariable(s, Stage::Report, new Value<int>(0));
         for (const auto& c : *m_d->components) c->realizeTopology(s, getMySubsystemIndex());
         // indices are handed out in order: a marker after the components' counts them
         m_d->numDiscrete = allocateDiscreteVariable(s, Stage::Report, new Value<int>(0));
@@ -34,8 +57,23 @@ public:
         if (m_d->zNames.empty()) return 0;
         Vector& zdot = updZDot(s);
         zdot = 0;
-        for (const auto* c : m_d->stateOwners) c->calcStateDerivatives(s, zdot);
+        const SlowRates* slow = m_d->slowZ.empty() ? nullptr : &getSlowRates(s);
+        if (!slow || !slow->active) {
+            for (const auto* c : m_d->stateOwners) c->calcStateDerivatives(s, zdot);
+            return 0;
+        }
+        for (const auto* c : m_d->stateOwners) {
+            if (isSlow(c)) c->calcFastStateDerivatives(s, zdot);
+            else c->calcStateDerivatives(s, zdot);
+        }
+        for (size_t i = 0; i < m_d->slowZ.size(); ++i) zdot[m_d->slowZ[i]] = slow->held[static_cast<int>(i)];
         return 0;
+    }
+    const SlowRates& getSlowRates(const State& s) const {
+        return static_cast<const Value<SlowRates>&>(s.getDiscreteVariable(m_d->index, m_d->heldVar)).get();
+    }
+    bool isSlow(const plugin::Component* c) const {
+        return std::find(m_d->slowOwners.begin(), m_d->slowOwners.end(), c) != m_d->slowOwners.end();
     }
 
 private:
@@ -59,7 +97,10 @@ int ComponentSubsystem::addParameter(double initial) {
 
 plugin::StateBlock ComponentSubsystem::addStates(const plugin::Component& owner, const std::vector<std::string>& names) {
     const int start = static_cast<int>(m_data->zNames.size());
-    for (const auto& n : names) m_data->zNames.push_back(n);
+    for (const auto& n : names) {
+        m_data->zNames.push_back(n);
+        m_data->zOwner.push_back(&owner);
+    }
     if (m_data->stateOwners.empty() || m_data->stateOwners.back() != &owner) {
         bool known = false;
         for (const auto* c : m_data->stateOwners) known = known || c == &owner;
@@ -73,12 +114,109 @@ const std::vector<double>& ComponentSubsystem::getParams(const State& s) const {
 }
 
 void ComponentSubsystem::setParam(State& s, int index, double v) const {
-    static_cast<Value<std::vector<double>>&>(s.updDiscreteVariable(m_data->index, m_data->paramsVar)).upd()[index] = v;
+    double& p = static_cast<Value<std::vector<double>>&>(s.updDiscreteVariable(m_data->index, m_data->paramsVar)).upd()[index];
+    const bool changed = p != v;
+    p = v;
+    if (changed && static_cast<size_t>(index) < m_data->slowParam.size() && m_data->slowParam[static_cast<size_t>(index)]) restartSlowStep(s);
+}
+
+void ComponentSubsystem::setParameterOwner(int first, const plugin::Component* owner) {
+    m_data->paramOwner.resize(m_data->initialParams.size(), nullptr);
+    for (size_t i = static_cast<size_t>(first); i < m_data->paramOwner.size(); ++i) m_data->paramOwner[i] = owner;
+}
+
+// A slow system's own input changed (a pilot's step, an engine failure, a switch): sample at the next
+// step and restart the recursion there with Euler, rather than hold the rate of before the change
+// to the slow step's end (up to a slow step late) and extrapolate across the jump (50 % over).
+void ComponentSubsystem::restartSlowStep(State& s) const {
+    static_cast<Value<int>&>(s.updDiscreteVariable(m_data->index, m_data->phaseVar)).upd() = 0;
+    static_cast<Value<SlowRates>&>(s.updDiscreteVariable(m_data->index, m_data->heldVar)).upd().hasPrevious = false;
 }
 
 void ComponentSubsystem::copyDiscreteVariables(const State& from, State& to) const {
     for (DiscreteVariableIndex d(0); d < m_data->numDiscrete; ++d)
         to.updDiscreteVariable(m_data->index, d) = from.getDiscreteVariable(m_data->index, d);
+}
+
+void ComponentSubsystem::selectSlowGroups(const std::vector<std::string>& groups, int divisor, const std::string& file, int line) {
+    auto& d = *m_data;
+    d.divisor = std::max(1, divisor);
+    d.slowOwners.clear();
+    d.slowZ.clear();
+    if (d.divisor == 1) return;
+    for (const auto& g : groups) {
+        bool found = false;
+        for (const auto* c : d.stateOwners) {
+            const char* cg = c->getSlowGroup();
+            if (!cg || g != cg) continue;
+            found = true;
+            d.slowOwners.push_back(c);
+        }
+        if (!found) throw ModelError(file, line, "slow_systems", "the model has no " + g + " with states to advance at the slow rate");
+    }
+    for (size_t k = 0; k < d.zOwner.size(); ++k) {
+        const auto* c = d.zOwner[k];
+        if (std::find(d.slowOwners.begin(), d.slowOwners.end(), c) == d.slowOwners.end()) continue;
+        const auto fast = c->getFastStateIndices();
+        if (std::find(fast.begin(), fast.end(), static_cast<int>(k)) == fast.end()) d.slowZ.push_back(static_cast<int>(k));
+    }
+    d.slowParam.assign(d.paramOwner.size(), false);
+    for (size_t i = 0; i < d.paramOwner.size(); ++i)
+        d.slowParam[i] = std::find(d.slowOwners.begin(), d.slowOwners.end(), d.paramOwner[i]) != d.slowOwners.end();
+}
+
+bool ComponentSubsystem::hasSlowStates() const { return !m_data->slowZ.empty(); }
+int ComponentSubsystem::getSlowDivisor() const { return m_data->divisor; }
+
+double ComponentSubsystem::calcShortestSlowTimeConstant(const State& s) const {
+    double tau = HUGE_VAL;
+    for (const auto* c : m_data->slowOwners) tau = std::min(tau, c->getSlowTimeConstant(s));
+    return tau;
+}
+
+bool ComponentSubsystem::advanceSlowPhase(State& s) const {
+    if (m_data->slowZ.empty()) return false;
+    int& phase = static_cast<Value<int>&>(s.updDiscreteVariable(m_data->index, m_data->phaseVar)).upd();
+    const bool boundary = phase == 0;
+    phase = (phase + 1) % m_data->divisor;
+    return boundary;
+}
+
+void ComponentSubsystem::sampleSlowRates(State& s) const {
+    const auto& d = *m_data;
+    Vector zdot(s.getNZ(), 0.0);
+    for (const auto* c : d.slowOwners) c->calcStateDerivatives(s, zdot);
+    auto& r = static_cast<Value<SlowRates>&>(s.updDiscreteVariable(d.index, d.heldVar)).upd();
+    const int n = static_cast<int>(d.slowZ.size());
+    r.held.resize(n);
+    r.previous.resize(n);
+    for (int i = 0; i < n; ++i) {
+        const double f = zdot[d.slowZ[static_cast<size_t>(i)]];
+        // Adams-Bashforth 2: the rate at the slow step's middle, extrapolated from this sample and the last
+        r.held[i] = r.hasPrevious ? 1.5 * f - 0.5 * r.previous[i] : f;
+        r.previous[i] = f;
+    }
+    r.hasPrevious = true;
+    r.active = true;
+}
+
+void ComponentSubsystem::applyHeldRates(const State& s, Vector& ydot) const {
+    const auto& d = *m_data;
+    const auto& r = static_cast<const Value<SlowRates>&>(s.getDiscreteVariable(d.index, d.heldVar)).get();
+    const int z0 = s.getZStart() + s.getZStart(d.index); // the subsystem's first z in y
+    for (size_t i = 0; i < d.slowZ.size(); ++i) ydot[z0 + d.slowZ[i]] = r.held[static_cast<int>(i)];
+}
+
+void ComponentSubsystem::useContinuousRates(State& s) const {
+    if (m_data->slowZ.empty()) return;
+    const auto& v = static_cast<const Value<SlowRates>&>(s.getDiscreteVariable(m_data->index, m_data->heldVar)).get();
+    if (!v.active) return;
+    static_cast<Value<SlowRates>&>(s.updDiscreteVariable(m_data->index, m_data->heldVar)).upd().active = false;
+}
+
+bool ComponentSubsystem::usesHeldRates(const State& s) const {
+    if (m_data->slowZ.empty()) return false;
+    return static_cast<const Value<SlowRates>&>(s.getDiscreteVariable(m_data->index, m_data->heldVar)).get().active;
 }
 
 const std::vector<std::string>& ComponentSubsystem::getStateNames() const { return m_data->zNames; }

@@ -35,6 +35,31 @@ public:
     /// Discrete variables of this subsystem (0 .. n-1): the parameters' vector, then the components'.
     int getNumDiscreteVariables() const;
 
+    /// The parameters added since index \p first were bound by \p owner (a slow system's own
+    /// inputs: a change restarts its slow step).
+    void setParameterOwner(int first, const plugin::Component* owner);
+
+    // --- multi-rate (after the components' build and binding, before realizeTopology) ---
+    /// Advance the states of the components in \p groups at every \p divisor-th step (1: none);
+    /// ModelError (naming \p file and \p line) for a group no component with states belongs to.
+    void selectSlowGroups(const std::vector<std::string>& groups, int divisor, const std::string& file, int line);
+    bool hasSlowStates() const;
+    int getSlowDivisor() const;
+    /// The shortest time constant of the slow states at \p s [s] (HUGE_VAL when none is declared).
+    double calcShortestSlowTimeConstant(const SimTK::State& s) const;
+    /// At the start of a model step: true at a slow step's start; counts the step (in the State).
+    bool advanceSlowPhase(SimTK::State& s) const;
+    /// Sample the slow systems' derivatives at \p s (realized to Acceleration) and hold their
+    /// Adams-Bashforth 2 rate over the next slow step; zdot uses the held rates from now on.
+    void sampleSlowRates(SimTK::State& s) const;
+    /// Write the held rates into \p ydot, a derivative of y = (q, u, z) at \p s.
+    void applyHeldRates(const SimTK::State& s, SimTK::Vector& ydot) const;
+    /// zdot of \p s as the continuous model's (every system's own derivative), for trim and queries.
+    void useContinuousRates(SimTK::State& s) const;
+    bool usesHeldRates(const SimTK::State& s) const;
+    /// The next step starts a slow step, with an Euler sample (after a change of a slow system's input).
+    void restartSlowStep(SimTK::State& s) const;
+
     struct Data;
 
 private:

@@ -361,6 +361,11 @@ const char* toString(HingeRole role) {
     return "none";
 }
 
+bool isOwnIntegrator(IntegratorKind k) {
+    return k == IntegratorKind::RK4 || k == IntegratorKind::Kutta3 || k == IntegratorKind::Rk3x || k == IntegratorKind::Heun2 ||
+           k == IntegratorKind::Ros2;
+}
+
 const char* toString(IntegratorKind k) {
     switch (k) {
     case IntegratorKind::RK4: return "rk4";
@@ -370,6 +375,7 @@ const char* toString(IntegratorKind k) {
     case IntegratorKind::Kutta3: return "kutta3";
     case IntegratorKind::Heun2: return "heun2";
     case IntegratorKind::Ros2: return "ros2";
+    case IntegratorKind::Rk3x: return "rk3x";
     }
     return "rk4";
 }
@@ -380,9 +386,10 @@ IntegratorKind integratorFromString(const std::string& s) {
     if (s == "see2" || s == "semi-explicit-euler2") return IntegratorKind::SemiExplicitEuler2;
     if (s == "rkmerson") return IntegratorKind::RKMerson;
     if (s == "kutta3") return IntegratorKind::Kutta3;
+    if (s == "rk3x") return IntegratorKind::Rk3x;
     if (s == "heun2") return IntegratorKind::Heun2;
     if (s == "ros2") return IntegratorKind::Ros2;
-    throw UsageError("unknown integrator '" + s + "': expected rk4, kutta3, heun2, ros2, rk3, see2 or rkmerson");
+    throw UsageError("unknown integrator '" + s + "': expected rk4, kutta3, rk3x, heun2, ros2, rk3, see2 or rkmerson");
 }
 
 } // namespace rotorsim

@@ -574,6 +574,23 @@ void readRotor(Elem& e, ModelDesc& model) {
     expandRotor(r, model);
 }
 
+// <slow_systems divisor="N" systems="GROUP ..."/>: multi-rate, the groups' states once per N steps
+void readSlowSystems(Elem& e, SimulationSettings& s) {
+    s.slowSourceLine = e.line();
+    const int n = e.intAttr("divisor", std::nullopt);
+    if (n < 1 || n > 1000) e.fail("divisor must be a whole number of model steps from 1 to 1000, got " + std::to_string(n));
+    s.slowDivisor = n;
+    std::istringstream words(e.attr("systems"));
+    for (std::string w; words >> w;) {
+        if (w != "engines" && w != "flight_controls")
+            e.fail("unknown slow system '" + w + "' in systems: expected engines and/or flight_controls, space separated");
+        if (std::find(s.slowGroups.begin(), s.slowGroups.end(), w) != s.slowGroups.end()) e.fail("systems names '" + w + "' twice");
+        s.slowGroups.push_back(w);
+    }
+    if (s.slowGroups.empty()) e.fail("systems names no system: expected engines and/or flight_controls");
+    e.finish();
+}
+
 void readSimulation(Elem& e, ModelDesc& model) {
     auto& s = model.settings;
     if (s.sourceLine > 0) e.fail("duplicate <simulation> (the first is on line " + std::to_string(s.sourceLine) + ")");
@@ -588,6 +605,7 @@ void readSimulation(Elem& e, ModelDesc& model) {
         s.outputs.push_back(o.nameAttr("channels"));
         o.finish();
     }
+    if (auto slow = e.child("slow_systems")) readSlowSystems(*slow, s);
     if (auto i = e.optAttr("integrator")) {
         try {
             s.integrator = integratorFromString(*i);
@@ -595,6 +613,9 @@ void readSimulation(Elem& e, ModelDesc& model) {
             e.fail(ex.what());
         }
     }
+    if (s.slowDivisor > 1 && !isOwnIntegrator(s.integrator))
+        e.fail("<slow_systems> (line " + std::to_string(s.slowSourceLine) + ") needs one of rotorsim's own integrators (rk4, kutta3, rk3x, heun2, ros2), not " +
+               toString(s.integrator));
     if (s.dt < kMinStep) e.fail("dt (" + xml::fmtNum(s.dt) + " s) must be at least " + xml::fmtNum(kMinStep) + " s");
     if (s.duration / s.dt > kMaxStepsPerRun)
         e.fail("duration / dt = " + xml::fmtNum(s.duration / s.dt) + " steps, more than the limit of " + xml::fmtNum(kMaxStepsPerRun) + " per run");

@@ -361,7 +361,7 @@ struct BaileyRotorDesc {
     int sourceLine = 0;
 };
 
-enum class IntegratorKind { RK4, RK3, SemiExplicitEuler2, RKMerson, Kutta3, Heun2, Ros2 };
+enum class IntegratorKind { RK4, RK3, SemiExplicitEuler2, RKMerson, Kutta3, Heun2, Ros2, Rk3x };
 
 /// Bounds of every run (docs/model-format.md, "Limits"): a fixed step of at least 1 us (the elastic
 /// rotor's step is 1e-4 s; below 1 us a double's time loses the step after a day of simulated time)
@@ -379,6 +379,11 @@ struct SimulationSettings {
     double outputInterval = 0; ///< CSV row spacing [s]; 0 = every step
     std::vector<std::string> outputs; ///< <output channels="GLOB"/>: CSV columns (property globs); empty = the default set
     int sourceLine = 0;        ///< of <simulation>, 0 when the model has none
+    /// <slow_systems divisor="N">GROUP ...</slow_systems>: these systems' states advance once per N
+    /// steps (multi-rate); divisor 1 or no groups: every system at the model's step.
+    int slowDivisor = 1;
+    std::vector<std::string> slowGroups; ///< "engines", "flight_controls"
+    int slowSourceLine = 0;              ///< of <slow_systems>
 };
 
 /// A scheduled change of one part's mass properties (ice, tip-cap loss).
@@ -468,5 +473,7 @@ ROTORSIM_API void checkModel(ModelDesc& model);
 ROTORSIM_API const char* toString(HingeRole role);
 ROTORSIM_API const char* toString(IntegratorKind k);
 ROTORSIM_API IntegratorKind integratorFromString(const std::string& s); ///< throws UsageError
+/// One of rotorsim's own fixed-step methods (rk4, kutta3, rk3x, heun2, ros2), not a Simbody integrator.
+ROTORSIM_API bool isOwnIntegrator(IntegratorKind k);
 
 } // namespace rotorsim

@@ -191,7 +191,8 @@ public:
     const std::vector<std::string>& getComponentStateNames() const;
     double getComponentState(const std::string& name) const;
     void setComponentState(const std::string& name, double value);
-    /// Its time derivative at the current state (realized to Acceleration).
+    /// Its time derivative at the current state (realized to Acceleration): the system's own
+    /// derivative, also for a system of <slow_systems> (whose step uses a held rate).
     double getComponentStateDerivative(const std::string& name) const;
 
     /// The whole state; restore() returns to it (time included). The CSV file is not rewound.
@@ -212,7 +213,8 @@ public:
     std::vector<double> getStateVector() const;
     void setStateVector(const std::vector<double>& y);
     /// The time derivative of getStateVector() at the current state (q', u', z'; realizes it to
-    /// the Acceleration stage, so the next step reuses the evaluation).
+    /// the Acceleration stage, so the next step reuses the evaluation). The continuous model's:
+    /// the states of <slow_systems> have their own derivatives here, not the rate their slow step holds.
     std::vector<double> calcStateVectorDerivative() const;
     /// How many of getStateVector()'s values are q, u and z.
     std::array<int, 3> getStateVectorSizes() const;

@@ -227,9 +227,13 @@ void Assembly::buildComponents() {
     for (auto& c : components) c->connect(ctx);
     for (auto& c : components) {
         plugin::PropertyBinder b(props, *compSub, c->getPath());
+        const int first = compSub->getNumParams();
         c->bindProperties(b);
+        compSub->setParameterOwner(first, c.get());
     }
     props.resolveAliases();
+    const auto& set = m_model.settings;
+    if (set.slowDivisor > 1) compSub->selectSlowGroups(set.slowGroups, set.slowDivisor, m_model.sourceFile, set.slowSourceLine);
 }
 
 plugin::Component* Assembly::findComponent(const std::string& path) const {

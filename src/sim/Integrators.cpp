@@ -1,5 +1,7 @@
 #include "sim/Integrators.h"
 
+#include "framework/ComponentSubsystem.h"
+
 #include <Eigen/Dense>
 
 #include <algorithm>
@@ -26,6 +28,18 @@ struct Tableau {
 constexpr Tableau kClassicRK4{4, {0, 0.5, 0.5, 1}, {{}, {0.5}, {0, 0.5}, {0, 0, 1}}, {1, 2, 2, 1}, 6};
 /// Kutta's third-order method [Hairer et al., Table II.1.1 right: c = 0, 1/2, 1; b = 1/6, 4/6, 1/6].
 constexpr Tableau kKutta3{3, {0, 0.5, 1}, {{}, {0.5}, {-1, 2}}, {1, 4, 1}, 6};
+/// A four-stage, third-order method for stiff overdamped modes (the blade segments' highest flap modes
+/// under stiffness-proportional damping sit on the negative real axis: docs/performance.md). Its first
+/// three stages are Kutta's third-order method; the fourth, again at c = 1, makes the stability
+/// polynomial R(z) = 1 + z + z^2/2 + z^3/6 + z^4/54, whose interval on the negative real axis is
+/// [-6.0, 0] against RK4's [-2.785, 0] (on the imaginary axis 2.08 against 2.83). Derived here from the
+/// order conditions of order 3 [Hairer et al., II.2, Table 2.2: sum b = 1, sum b c = 1/2,
+/// sum b c^2 = 1/3, sum b a c = 1/6] with c4 = 1, and the z^4 coefficient b^T A^2 c = b4 a43 = 1/54
+/// chosen to maximise that interval among R(z) = 1 + z + z^2/2 + z^3/6 + beta z^4 (the interval
+/// ends where the polynomial's interior maximum of |R| reaches 1; measured over beta by a scan, 6.03
+/// at beta = 0.01846, 6.00 at 1/54, whose tableau is rational): b = (3, 12, 2, 1)/18,
+/// a41 = -2/3, a42 = 4/3, a43 = 1/3.
+constexpr Tableau kRk3x{4, {0, 0.5, 1, 1}, {{}, {0.5}, {-1, 2}, {-2.0 / 3, 4.0 / 3, 1.0 / 3}}, {3, 12, 2, 1}, 18};
 /// Heun's second-order method, the explicit trapezoidal rule [Hairer et al., II.1, eq. 1.7].
 constexpr Tableau kHeun2{2, {0, 1}, {{}, {1}}, {1, 1}, 2};
 
@@ -45,6 +59,15 @@ public:
     void setPrescribing(bool on) override { m_prescribe = on; }
 
 protected:
+    /// Multi-rate: true at a slow step's start (counts the step in the State).
+    bool beginStep() { return m_needs.slow && m_needs.slow->advanceSlowPhase(m_state); }
+    /// At a slow step's start, after evalStart: sample the slow systems' rates at the start state
+    /// (realized through Acceleration by evalStart) and hold them over the slow step; the start's
+    /// derivative \p k0 takes the held rates without a second evaluation.
+    void sampleSlowRates(Vector& k0) {
+        m_needs.slow->sampleSlowRates(m_state);
+        m_needs.slow->applyHeldRates(m_state, k0);
+    }
     /// ydot = f(t, y); the state is left at (t, y), realized through Acceleration.
     void eval(double t, const Vector& y, Vector& ydot) {
         m_state.setTime(t);
@@ -115,6 +138,7 @@ public:
     /// operations as SimTK's vector expressions (bit for bit the same results), without their
     /// temporaries and generic element access (8 % of the elastic Bo105's step: docs/performance.md).
     void step(double h) override {
+        const bool slowStart = beginStep();
         const double t0 = m_state.getTime();
         m_y0 = m_state.getY();
         const int n = m_y0.size();
@@ -123,6 +147,7 @@ public:
         const double* y0 = m_y0.getContiguousScalarData();
         double* tmp = m_tmp.updContiguousScalarData();
         evalStart(m_k[0]);
+        if (slowStart) sampleSlowRates(m_k[0]);
         for (int i = 1; i < m_t.stages; ++i) {
             for (int e = 0; e < n; ++e) tmp[e] = y0[e];
             for (int j = 0; j < i; ++j) {
@@ -173,9 +198,11 @@ public:
     int getStagesPerStep() const override { return 2; }
 
     void step(double h) override {
+        const bool slowStart = beginStep();
         const double t0 = m_state.getTime();
         m_y0 = m_state.getY();
         evalStart(m_f);
+        if (slowStart) sampleSlowRates(m_f);
         if (h != m_h || t0 >= m_nextJacobian || t0 < m_lastJacobian) refresh(t0, h);
         solve(m_f, m_k1);
         m_tmp = m_y0 + h * m_k1;
@@ -282,6 +309,7 @@ std::unique_ptr<Stepper> makeStepper(IntegratorKind kind, const MultibodySystem&
     case IntegratorKind::RK4: return std::make_unique<ExplicitRKStepper>(system, needs, kClassicRK4);
     case IntegratorKind::Kutta3: return std::make_unique<ExplicitRKStepper>(system, needs, kKutta3);
     case IntegratorKind::Heun2: return std::make_unique<ExplicitRKStepper>(system, needs, kHeun2);
+    case IntegratorKind::Rk3x: return std::make_unique<ExplicitRKStepper>(system, needs, kRk3x);
     case IntegratorKind::Ros2: return std::make_unique<RosenbrockW2Stepper>(system, needs);
     case IntegratorKind::RK3: return std::make_unique<SimbodyStepper<RungeKutta3Integrator>>(system, 3);
     case IntegratorKind::SemiExplicitEuler2: return std::make_unique<SimbodyStepper<SemiExplicitEuler2Integrator>>(system, 2);

@@ -10,6 +10,9 @@
 #include <memory>
 
 namespace rotorsim {
+namespace framework {
+class ComponentSubsystem;
+}
 
 class Stepper {
 public:
@@ -34,6 +37,8 @@ public:
 struct StepperNeeds {
     bool constraints = false, quaternions = false, motions = false;
     double jacobianInterval = 0.1; ///< ros2: simulated time between Jacobians [s]
+    /// <slow_systems>: the subsystem whose slow states are sampled at every divisor-th step; nullptr for none
+    const framework::ComponentSubsystem* slow = nullptr;
 };
 
 std::unique_ptr<Stepper> makeStepper(IntegratorKind kind, const SimTK::MultibodySystem& system, const StepperNeeds& needs);

@@ -244,6 +244,8 @@ RotorTestResult runRotorTest(const ModelDesc& model, const RotorTestOptions& o) 
     stand.sourceFile = model.sourceFile;
     stand.settings = model.settings;
     stand.settings.gravity = o.gravity ? model.settings.gravity : 0.0;
+    stand.settings.slowDivisor = 1; // the stand has no engines or flight controls to run slow
+    stand.settings.slowGroups.clear();
     stand.atmosphere = model.atmosphere;
     stand.atmosphere.wind = {-o.windSpeed, 0, 0}; // air moving aft past the stand
     stand.atmosphere.groundLevel = o.height >= 0 ? o.height : 1e9; // hub at z = 0

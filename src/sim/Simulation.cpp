@@ -130,6 +130,22 @@ void Simulation::Impl::restoreFrom(const Snapshot& snap) {
     updatePrescribing();
 }
 
+void Simulation::Impl::checkSlowSystems(IntegratorKind kind, const ModelDesc& model) const {
+    const auto& set = model.settings;
+    const auto fail = [&](const std::string& why) { throw ModelError(model.sourceFile, set.slowSourceLine, "slow_systems", why); };
+    if (!isOwnIntegrator(kind))
+        fail("multi-rate needs one of rotorsim's own integrators (rk4, kutta3, rk3x, heun2, ros2), not " + std::string(toString(kind)));
+    const int n = asmb.compSub->getSlowDivisor();
+    const double slowStep = n * dt;
+    const double tau = asmb.compSub->calcShortestSlowTimeConstant(realized());
+    // Adams-Bashforth 2 on a lag of time constant tau is stable for H / tau < 1 [Hairer & Wanner, Solving
+    // Ordinary Differential Equations II, 2nd ed. 1996, V.1, the stability domain of the 2-step Adams method]
+    if (!(slowStep < tau))
+        fail("the slow step " + xmlNum(slowStep) + " s (divisor " + std::to_string(n) + " x the step " + xmlNum(dt) +
+             " s) is not shorter than the slow systems' shortest time constant " + xmlNum(tau) +
+             " s, where their Adams-Bashforth 2 step is unstable: use a divisor below " + xmlNum(tau / dt));
+}
+
 Simulation::Simulation(const ModelDesc& model, const SimulationOptions& opts)
     : m_impl(std::make_unique<Impl>(model, opts.mergeCoincidentHinges)) {
     auto& im = *m_impl;
@@ -143,9 +159,11 @@ Simulation::Simulation(const ModelDesc& model, const SimulationOptions& opts)
     for (const auto& p : im.asmb.parts) needs.quaternions = needs.quaternions || p.isFree;
     needs.constraints = im.asmb.hasConstraints();
     needs.jacobianInterval = set.jacobianInterval;
+    needs.slow = im.asmb.compSub->hasSlowStates() ? im.asmb.compSub.get() : nullptr;
     for (const auto& r : model.rotors) needs.motions = needs.motions || r.drive.mode == DriveMode::PrescribedSpeed;
     im.stepper = makeStepper(kind, im.asmb.system, needs);
     im.stepper->initialize(im.asmb.makeInitialState());
+    if (needs.slow) im.checkSlowSystems(kind, model);
     im.warnings = im.checkStep();
     im.basePrescribing = needs.motions;
     im.findReferencePoint();
@@ -423,7 +441,7 @@ double Simulation::getRotorHoldTorque(const std::string& rotor) const {
 
 double Simulation::getComponentStateDerivative(const std::string& name) const {
     const int i = m_impl->zIndex(name);
-    return m_impl->realized(Stage::Acceleration).getZDot()[i];
+    return m_impl->continuousRealized().getZDot()[i];
 }
 
 double Simulation::getRotorShaftInertia(const std::string& rotor) const {
@@ -469,7 +487,7 @@ std::vector<double> Simulation::getStateVector() const {
 }
 
 std::vector<double> Simulation::calcStateVectorDerivative() const {
-    const State& s = m_impl->realized(Stage::Acceleration);
+    const State& s = m_impl->continuousRealized();
     std::vector<double> yd;
     yd.reserve(static_cast<size_t>(s.getNY()));
     for (const Vector* v : {&s.getQDot(), &s.getUDot(), &s.getZDot()})

@@ -48,6 +48,16 @@ struct Simulation::Impl : public plugin::StepContext {
         asmb.system.realize(s, stage);
         return s;
     }
+    /// The current state realized through Acceleration with every system's own derivative (the
+    /// continuous model: what trim and linearisation need), not the slow systems' held rates.
+    const State& continuousRealized() const {
+        if (!asmb.compSub->usesHeldRates(state())) return realized(Stage::Acceleration);
+        continuous = state();
+        asmb.compSub->useContinuousRates(continuous);
+        asmb.system.realize(continuous, Stage::Acceleration);
+        return continuous;
+    }
+    mutable State continuous; ///< continuousRealized's copy (written by queries, never inside a step)
 
     // --- StepContext (components' discrete work between steps) ---
     const State& getState() const override { return realized(); }
@@ -208,6 +218,8 @@ struct Simulation::Impl : public plugin::StepContext {
         record();
     }
 
+    /// <slow_systems>: one of our own steppers, and a slow step below the slow states' time constants.
+    void checkSlowSystems(IntegratorKind kind, const ModelDesc& model) const;
     std::vector<std::string> checkStep() const {
         std::vector<std::string> w = asmb.warnings;
         const State& s = realized();

@@ -293,6 +293,20 @@ public:
     virtual void initializeState(SimTK::State&) const {}
     virtual void beforeStep(StepContext&) {}
 
+    // --- multi-rate (<simulation><slow_systems divisor="N">GROUP ...</slow_systems>) ---
+    // A component of a slow group has its states advanced at N model steps: its derivatives are
+    // sampled once per N steps and held (Adams-Bashforth 2) in between, except for the states it
+    // names as fast (e.g. a turbine speed coupled stiffly to the rotor).
+    /// The slow group this component belongs to ("engines", "flight_controls"), nullptr for none.
+    virtual const char* getSlowGroup() const { return nullptr; }
+    /// Of a slow-group component: the shortest time constant of its slow states [s] (the slow step
+    /// must stay below it: Adams-Bashforth 2 is stable on a lag for H / tau < 1).
+    virtual double getSlowTimeConstant(const SimTK::State&) const { return 0; }
+    /// Of a slow-group component: the z indices of its states that stay at the model's step.
+    virtual std::vector<int> getFastStateIndices() const { return {}; }
+    /// Of a slow-group component running slow: the derivatives of those fast states only.
+    virtual void calcFastStateDerivatives(const SimTK::State&, SimTK::Vector& /*zdot*/) const {}
+
 private:
     std::string m_path;
 };
