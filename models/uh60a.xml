@@ -12,12 +12,13 @@
   <!-- 540 Hz (9 steps per 60 Hz host frame) with Kutta's third-order method: trim within 0.0001 deg
        and 0.002 % power, and the hover and 60 kt doublets within 0.6 % of an RK4 0.25 ms reference;
        the first published design's 420 Hz misses the hover doublet by 3.3 % (docs/performance.md,
-       "The model's own step and integrator"). The engines and flight controls at 60 Hz, as the first
-       published design's slower modules (multi-rate: every 9th step; trims within 0.0001 deg and
-       0.002 % power, doublets within 0.4 %: docs/performance.md, "Multi-rate") -->
+       "The model's own step and integrator"). The engines, flight controls, airframe aerodynamics and
+       tail rotor at every 3rd step (180 Hz; the first published design ran its slower modules at 60 Hz):
+       trims within 0.0001 deg and 0.002 % power, doublets within 0.8 % of the reference, 11 % fewer
+       instructions per second (docs/performance.md, "Multi-rate") -->
   <simulation integrator="kutta3">
     <dt value="0.001851851851851852" unit="s"/>
-    <slow_systems divisor="9" systems="engines flight_controls"/>
+    <slow_systems divisor="3" systems="engines flight_controls airframe tail_rotor"/>
     <duration value="20" unit="s"/>
     <output_interval value="0.016666666666666666" unit="s"/>
   </simulation>

@@ -7,6 +7,7 @@
 // that recursion, for its order, and for what trim and snapshots need.
 #include "TestUtil.h"
 #include "rotorsim/Error.h"
+#include "rotorsim/Flight.h"
 #include "rotorsim/Model.h"
 #include "rotorsim/Simulation.h"
 
@@ -83,6 +84,40 @@ TEST(MultiRate, SlowStatesConvergeAtSecondOrder) {
         std::printf("[ measured ] actuator %d: difference at divisor 8 / 4 / 2: %.3g / %.3g / %.3g rad (ratios %.2f, %.2f)\n", i, d8,
                     d4, d2, d8 / d4, d4 / d2);
         // 4 asymptotically; the band allows the next term of the error expansion at these slow steps
+        EXPECT_GT(d8 / d4, 3.0);
+        EXPECT_LT(d8 / d4, 5.5);
+        EXPECT_GT(d4 / d2, 3.0);
+        EXPECT_LT(d4 / d2, 5.5);
+    }
+}
+
+// The slow forces (airframe, Bailey tail rotor): sampled at each slow step's start and extrapolated
+// linearly from the last two samples, so that their error too is of second order. The fuselage held
+// in a steady 0.5 rad/s turn at 30 m/s with a 10 m/s wind, the rotor held at its rated 27 rad/s: the
+// wind turns relative to the body and the airframe's and tail rotor's loads vary smoothly; what the
+// hold supplies against them after 0.4 s. (With the rotor at rest the Bailey tail rotor's advance
+// ratio is unbounded and the differences do not converge.)
+TEST(MultiRate, SlowForcesConvergeAtSecondOrder) {
+    auto holdForceAt = [](int divisor) {
+        rotorsim::Simulation sim(uh60a(divisor, {"airframe", "tail_rotor"}));
+        rotorsim::FlightState f;
+        f.p_GC_G = {0, 0, -500};
+        f.v_GC_B = {30, 0, 0};
+        f.w_GB_B = {0, 0, 0.5};
+        sim.setFlightState(f);
+        sim.setWind({0, 10, 0});
+        sim.holdFuselage();
+        sim.holdRotorSpeed("main", 27.0);
+        sim.advanceTo(0.4);
+        const rotorsim::HoldLoads h = sim.getHoldLoads();
+        return std::array<double, 3>{h.force_B.x, h.force_B.y, h.moment_B.z};
+    };
+    const auto ref = holdForceAt(1);
+    const auto e8 = holdForceAt(8), e4 = holdForceAt(4), e2 = holdForceAt(2);
+    for (int i = 0; i < 3; ++i) {
+        const double d8 = std::fabs(e8[i] - ref[i]), d4 = std::fabs(e4[i] - ref[i]), d2 = std::fabs(e2[i] - ref[i]);
+        std::printf("[ measured ] hold load %d (%.6g): difference at divisor 8 / 4 / 2: %.3g / %.3g / %.3g (ratios %.2f, %.2f)\n", i,
+                    ref[i], d8, d4, d2, d8 / d4, d4 / d2);
         EXPECT_GT(d8 / d4, 3.0);
         EXPECT_LT(d8 / d4, 5.5);
         EXPECT_GT(d4 / d2, 3.0);

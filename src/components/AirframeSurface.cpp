@@ -101,6 +101,9 @@ public:
                              "rotor_wash names '" + m_d.wash.rotor + "', which is not a rotor with <aerodynamics>");
     }
     void realizeTopology(State& s, SubsystemIndex sub) const override { m_loads.allocate(s, sub); }
+    // multi-rate: the airframe's aerodynamic loads may be sampled at the slow rate
+    const char* getSlowGroup() const override { return "airframe"; }
+    bool hasSlowForce() const override { return true; }
 
     const Loads& getLoads(const State& s) const { return m_loads.get(s, [&](Loads& L) { calcLoads(s, L); }); }
     double calcIncidence(const State& s) const { return m_source ? m_source(s) : m_incidence.get(s); }

@@ -62,6 +62,9 @@ public:
     }
     void bindProperties(plugin::PropertyBinder& b) override;
     void realizeTopology(State& s, SubsystemIndex sub) const override { m_loads.allocate(s, sub); }
+    // multi-rate: its loads (and the torque it takes from the driving rotor) may be sampled at the slow rate
+    const char* getSlowGroup() const override { return "tail_rotor"; }
+    bool hasSlowForce() const override { return true; }
 
     const Loads& getLoads(const State& s) const { return m_loads.get(s, [&](Loads& L) { calcLoads(s, L); }); }
     void calcLoads(const State& s, Loads& L) const;

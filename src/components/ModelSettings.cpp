@@ -33,11 +33,13 @@ plugin::ComponentKind simulationKind() {
         {"dt", "s", "0.001", "> 0, not longer than a non-zero duration", "fixed step (rotorsim run --dt overrides it)"},
         {"slow_systems/@divisor", "", "none: every system at dt", "1 .. 1000 (1 = every system at dt)",
          "multi-rate: the named systems' states advance once per divisor steps, their derivatives sampled at the slow step's "
-         "start and held at the Adams-Bashforth 2 rate over it; the slow step must be shorter than their shortest time constant; "
-         "rk4, kutta3, rk3x, heun2 or ros2 only"},
-        {"slow_systems/@systems", "", "required", "engines, flight_controls (space separated)",
+         "start and held at the Adams-Bashforth 2 rate over it (a change of one of their inputs starts a new slow step); the "
+         "slow step must be shorter than their shortest time constant; rk4, kutta3, rk3x, heun2 or ros2 only"},
+        {"slow_systems/@systems", "", "required", "engines, flight_controls, airframe, tail_rotor (space separated)",
          "engines: fuel control, gas generator, torque lag and governor (turboshaft), manifold and governor (piston), the turbine "
-         "or crankshaft speed staying at dt; flight_controls: the flight control system's actuators and the stabilator"},
+         "or crankshaft speed staying at dt; flight_controls: the flight control system's actuators and the stabilator; "
+         "airframe: every <aero_body>'s loads, tail_rotor: every Bailey rotor's loads, sampled at the slow step's start and "
+         "extrapolated linearly from the last two samples over it"},
         {"duration", "s", "5", ">= 0", "default run length (rotorsim run --duration overrides it)"},
         {"gravity", "m/s^2", "9.80665", "any; 0 switches gravity off", "acceleration of gravity along ground +z (down)"},
         {"output_interval", "s", "0 (every step)", ">= 0", "CSV row spacing"},

@@ -39,19 +39,22 @@ SimTK::MassProperties toSimbody(const rotorsim::MassProperties& m) {
 namespace {
 class ForceAdapter : public Force::Custom::Implementation {
 public:
-    explicit ForceAdapter(const ForceComponent* c) : m_c(c) {}
+    ForceAdapter(const ForceComponent* c, const framework::ComponentSubsystem* sub) : m_c(c), m_sub(sub) {}
     void calcForce(const State& s, Vector_<SpatialVec>& bodyForces, Vector_<SimTK::Vec3>&, Vector& mobilityForces) const override {
+        // multi-rate: a slow force within its slow step comes from its samples
+        if (m_sub->applyHeldForce(s, m_c, bodyForces, mobilityForces)) return;
         m_c->calcForce(s, bodyForces, mobilityForces);
     }
     Real calcPotentialEnergy(const State& s) const override { return m_c->calcPotentialEnergy(s); }
 
 private:
     const ForceComponent* m_c;
+    const framework::ComponentSubsystem* m_sub;
 };
 } // namespace
 
 void ForceComponent::addForce(BuildContext& ctx) {
-    Force::Custom(ctx.updForces(), new ForceAdapter(this));
+    Force::Custom(ctx.updForces(), new ForceAdapter(this, &ctx.getComponentSubsystem()));
     ctx.nameForce(getPath());
 }
 
@@ -60,6 +63,7 @@ MultibodySystem& BuildContext::updSystem() { return m_a.system; }
 SimbodyMatterSubsystem& BuildContext::updMatter() { return m_a.matter; }
 GeneralForceSubsystem& BuildContext::updForces() { return m_a.forces; }
 SubsystemIndex BuildContext::getComponentSubsystemIndex() const { return m_a.compSub->getIndex(); }
+const framework::ComponentSubsystem& BuildContext::getComponentSubsystem() const { return *m_a.compSub; }
 
 MobilizedBodyIndex BuildContext::findBody(const std::string& part, const std::string& file, int line,
                                           const std::string& element) const {

@@ -21,17 +21,28 @@ struct ComponentSubsystem::Data {
     // multi-rate
     int divisor = 1;                                  ///< model steps per slow step; 1 = none
     std::vector<const plugin::Component*> slowOwners; ///< state owners of the selected slow groups
+    std::vector<const plugin::ForceComponent*> slowForces; ///< force components whose force is sampled and held
     std::vector<int> slowZ;                           ///< z indices advanced at the slow step
     DiscreteVariableIndex heldVar, phaseVar;
     std::vector<const plugin::Component*> paramOwner; ///< per parameter: the component that bound it
     std::vector<bool> slowParam;                      ///< per parameter: read by a slow system (a change restarts its slow step)
 };
 
-/// The slow states' held derivatives, kept in the State (a copy or snapshot carries them).
+/// One slow force component's samples: body forces (ground frame) and mobility forces.
+struct ForceSample {
+    Vector_<SpatialVec> body;
+    Vector mobility;
+};
+
+/// The slow states' held derivatives and the slow forces' samples, kept in the State (a copy or
+/// snapshot carries them).
 struct SlowRates {
     bool active = false;      ///< held values in use (from the first slow step of a run on)
     bool hasPrevious = false; ///< previous sample valid (Adams-Bashforth 2; else Euler)
     Vector held, previous;    ///< per slow state: the rate held over the slow step, the last sample
+    double t = 0, tPrevious = 0;    ///< the samples' times [s]
+    ForceSample force, forcePrevious; ///< the slow force components' total, this sample and the last
+    bool hasSlope = false;          ///< forcePrevious valid: extrapolate linearly
 };
 
 namespace {
@@ -45,8 +56,8 @@ public:
         m_d->index = getMySubsystemIndex();
         allocateZ(s, Vector(static_cast<int>(m_d->zNames.size()), 0.0));
         m_d->paramsVar = allocateDiscreteVariable(s, Stage::Instance, new Value<std::vector<double>>(m_d->initialParams));
-        // the held rates change only zdot (Acceleration); the phase changes nothing computed
-        m_d->heldVar = allocateDiscreteVariable(s, Stage::Acceleration, new Value<SlowRates>());
+        // the held rates and forces change the forces (Dynamics) and zdot; the phase changes nothing computed
+        m_d->heldVar = allocateDiscreteVariable(s, Stage::Dynamics, new Value<SlowRates>());
         m_d->phaseVar = allocateDiscreteVariable(s, Stage::Report, new Value<int>(0));
         for (const auto& c : *m_d->components) c->realizeTopology(s, getMySubsystemIndex());
         // indices are handed out in order: a marker after the components' counts them
@@ -57,7 +68,7 @@ public:
         if (m_d->zNames.empty()) return 0;
         Vector& zdot = updZDot(s);
         zdot = 0;
-        const SlowRates* slow = m_d->slowZ.empty() ? nullptr : &getSlowRates(s);
+        const SlowRates* slow = m_d->slowOwners.empty() ? nullptr : &getSlowRates(s);
         if (!slow || !slow->active) {
             for (const auto* c : m_d->stateOwners) c->calcStateDerivatives(s, zdot);
             return 0;
@@ -144,6 +155,7 @@ void ComponentSubsystem::selectSlowGroups(const std::vector<std::string>& groups
     d.slowOwners.clear();
     d.slowZ.clear();
     if (d.divisor == 1) return;
+    d.slowForces.clear();
     for (const auto& g : groups) {
         bool found = false;
         for (const auto* c : d.stateOwners) {
@@ -152,7 +164,14 @@ void ComponentSubsystem::selectSlowGroups(const std::vector<std::string>& groups
             found = true;
             d.slowOwners.push_back(c);
         }
-        if (!found) throw ModelError(file, line, "slow_systems", "the model has no " + g + " with states to advance at the slow rate");
+        for (const auto& c : *d.components) {
+            const char* cg = c->getSlowGroup();
+            const auto* f = dynamic_cast<const plugin::ForceComponent*>(c.get());
+            if (!cg || g != cg || !f || !f->hasSlowForce()) continue;
+            found = true;
+            d.slowForces.push_back(f);
+        }
+        if (!found) throw ModelError(file, line, "slow_systems", "the model has no " + g + " with states or forces to run at the slow rate");
     }
     for (size_t k = 0; k < d.zOwner.size(); ++k) {
         const auto* c = d.zOwner[k];
@@ -165,7 +184,7 @@ void ComponentSubsystem::selectSlowGroups(const std::vector<std::string>& groups
         d.slowParam[i] = std::find(d.slowOwners.begin(), d.slowOwners.end(), d.paramOwner[i]) != d.slowOwners.end();
 }
 
-bool ComponentSubsystem::hasSlowStates() const { return !m_data->slowZ.empty(); }
+bool ComponentSubsystem::hasSlowStates() const { return !m_data->slowZ.empty() || !m_data->slowForces.empty(); }
 int ComponentSubsystem::getSlowDivisor() const { return m_data->divisor; }
 
 double ComponentSubsystem::calcShortestSlowTimeConstant(const State& s) const {
@@ -175,47 +194,79 @@ double ComponentSubsystem::calcShortestSlowTimeConstant(const State& s) const {
 }
 
 bool ComponentSubsystem::advanceSlowPhase(State& s) const {
-    if (m_data->slowZ.empty()) return false;
+    if (!hasSlowStates()) return false;
     int& phase = static_cast<Value<int>&>(s.updDiscreteVariable(m_data->index, m_data->phaseVar)).upd();
     const bool boundary = phase == 0;
     phase = (phase + 1) % m_data->divisor;
     return boundary;
 }
 
-void ComponentSubsystem::sampleSlowRates(State& s) const {
+void ComponentSubsystem::beginSlowStep(State& s) const { useContinuousRates(s); }
+
+void ComponentSubsystem::sampleSlowRates(State& s, Vector& ydot) const {
     const auto& d = *m_data;
-    Vector zdot(s.getNZ(), 0.0);
-    for (const auto* c : d.slowOwners) c->calcStateDerivatives(s, zdot);
+    // the forces first, at the state as realized (their cached loads are still valid): their sum
+    // (all are added to the same vectors, so one sample of the total is applied)
+    ForceSample force;
+    if (!d.slowForces.empty()) {
+        force.body.resize(MultibodySystem::downcast(getSystem()).getMatterSubsystem().getNumBodies());
+        force.body.setToZero();
+        force.mobility.resize(s.getNU());
+        force.mobility.setToZero();
+        for (const auto* c : d.slowForces) c->calcForce(s, force.body, force.mobility);
+    }
     auto& r = static_cast<Value<SlowRates>&>(s.updDiscreteVariable(d.index, d.heldVar)).upd();
+    const int z0 = s.getZStart() + s.getZStart(d.index); // the subsystem's first z in y
     const int n = static_cast<int>(d.slowZ.size());
     r.held.resize(n);
     r.previous.resize(n);
     for (int i = 0; i < n; ++i) {
-        const double f = zdot[d.slowZ[static_cast<size_t>(i)]];
+        const double f = ydot[z0 + d.slowZ[static_cast<size_t>(i)]];
         // Adams-Bashforth 2: the rate at the slow step's middle, extrapolated from this sample and the last
         r.held[i] = r.hasPrevious ? 1.5 * f - 0.5 * r.previous[i] : f;
         r.previous[i] = f;
+        ydot[z0 + d.slowZ[static_cast<size_t>(i)]] = r.held[i];
     }
+    if (r.hasPrevious) std::swap(r.forcePrevious, r.force);
+    r.hasSlope = r.hasPrevious && !d.slowForces.empty(); // after a restart: no slope across the change
+    r.force = std::move(force);
+    r.tPrevious = r.t;
+    r.t = s.getTime();
     r.hasPrevious = true;
     r.active = true;
 }
 
-void ComponentSubsystem::applyHeldRates(const State& s, Vector& ydot) const {
+bool ComponentSubsystem::applyHeldForce(const State& s, const plugin::ForceComponent* c, Vector_<SpatialVec>& bodyForces,
+                                        Vector& mobilityForces) const {
     const auto& d = *m_data;
+    if (d.slowForces.empty()) return false;
     const auto& r = static_cast<const Value<SlowRates>&>(s.getDiscreteVariable(d.index, d.heldVar)).get();
-    const int z0 = s.getZStart() + s.getZStart(d.index); // the subsystem's first z in y
-    for (size_t i = 0; i < d.slowZ.size(); ++i) ydot[z0 + d.slowZ[i]] = r.held[static_cast<int>(i)];
+    if (!r.active) return false;
+    const auto it = std::find(d.slowForces.begin(), d.slowForces.end(), c);
+    if (it == d.slowForces.end()) return false;
+    if (it != d.slowForces.begin()) return true; // the first slow force adds the total
+    // linear extrapolation from the last two samples (its mean over the slow step is their
+    // Adams-Bashforth 2 combination, as for the states); the sample alone after a restart
+    const double tau = r.hasSlope && r.t > r.tPrevious ? (s.getTime() - r.t) / (r.t - r.tPrevious) : 0.0;
+    const int nb = r.force.body.size(), nu = r.force.mobility.size();
+    const SpatialVec* f = &r.force.body[0];
+    const SpatialVec* fp = tau != 0 ? &r.forcePrevious.body[0] : f;
+    for (int b = 0; b < nb; ++b) bodyForces[b] += f[b] + tau * (f[b] - fp[b]);
+    const double* m = &r.force.mobility[0];
+    const double* mp = tau != 0 ? &r.forcePrevious.mobility[0] : m;
+    for (int u = 0; u < nu; ++u) mobilityForces[u] += m[u] + tau * (m[u] - mp[u]);
+    return true;
 }
 
 void ComponentSubsystem::useContinuousRates(State& s) const {
-    if (m_data->slowZ.empty()) return;
+    if (!hasSlowStates()) return;
     const auto& v = static_cast<const Value<SlowRates>&>(s.getDiscreteVariable(m_data->index, m_data->heldVar)).get();
     if (!v.active) return;
     static_cast<Value<SlowRates>&>(s.updDiscreteVariable(m_data->index, m_data->heldVar)).upd().active = false;
 }
 
 bool ComponentSubsystem::usesHeldRates(const State& s) const {
-    if (m_data->slowZ.empty()) return false;
+    if (!hasSlowStates()) return false;
     return static_cast<const Value<SlowRates>&>(s.getDiscreteVariable(m_data->index, m_data->heldVar)).get().active;
 }
 

@@ -49,11 +49,16 @@ public:
     double calcShortestSlowTimeConstant(const SimTK::State& s) const;
     /// At the start of a model step: true at a slow step's start; counts the step (in the State).
     bool advanceSlowPhase(SimTK::State& s) const;
-    /// Sample the slow systems' derivatives at \p s (realized to Acceleration) and hold their
-    /// Adams-Bashforth 2 rate over the next slow step; zdot uses the held rates from now on.
-    void sampleSlowRates(SimTK::State& s) const;
-    /// Write the held rates into \p ydot, a derivative of y = (q, u, z) at \p s.
-    void applyHeldRates(const SimTK::State& s, SimTK::Vector& ydot) const;
+    /// At a slow step's start, before its first evaluation: that evaluation is the continuous model's.
+    void beginSlowStep(SimTK::State& s) const;
+    /// After it (\p s realized through Acceleration, \p ydot its derivative of y = (q, u, z)): take the
+    /// slow states' derivatives from \p ydot and hold their Adams-Bashforth 2 rate over the slow step
+    /// (written into \p ydot too), sample the slow forces, and use both from now on.
+    void sampleSlowRates(SimTK::State& s, SimTK::Vector& ydot) const;
+    /// A slow force component's force at \p s from its samples, added to the vectors; false (nothing
+    /// added) when \p c is not slow or the held values are not in use.
+    bool applyHeldForce(const SimTK::State& s, const plugin::ForceComponent* c, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
+                        SimTK::Vector& mobilityForces) const;
     /// zdot of \p s as the continuous model's (every system's own derivative), for trim and queries.
     void useContinuousRates(SimTK::State& s) const;
     bool usesHeldRates(const SimTK::State& s) const;

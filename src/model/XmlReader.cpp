@@ -582,12 +582,12 @@ void readSlowSystems(Elem& e, SimulationSettings& s) {
     s.slowDivisor = n;
     std::istringstream words(e.attr("systems"));
     for (std::string w; words >> w;) {
-        if (w != "engines" && w != "flight_controls")
-            e.fail("unknown slow system '" + w + "' in systems: expected engines and/or flight_controls, space separated");
+        if (w != "engines" && w != "flight_controls" && w != "airframe" && w != "tail_rotor")
+            e.fail("unknown slow system '" + w + "' in systems: expected engines, flight_controls, airframe or tail_rotor, space separated");
         if (std::find(s.slowGroups.begin(), s.slowGroups.end(), w) != s.slowGroups.end()) e.fail("systems names '" + w + "' twice");
         s.slowGroups.push_back(w);
     }
-    if (s.slowGroups.empty()) e.fail("systems names no system: expected engines and/or flight_controls");
+    if (s.slowGroups.empty()) e.fail("systems names no system: expected engines, flight_controls, airframe or tail_rotor");
     e.finish();
 }
 

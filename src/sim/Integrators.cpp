@@ -59,15 +59,17 @@ public:
     void setPrescribing(bool on) override { m_prescribe = on; }
 
 protected:
-    /// Multi-rate: true at a slow step's start (counts the step in the State).
-    bool beginStep() { return m_needs.slow && m_needs.slow->advanceSlowPhase(m_state); }
-    /// At a slow step's start, after evalStart: sample the slow systems' rates at the start state
-    /// (realized through Acceleration by evalStart) and hold them over the slow step; the start's
-    /// derivative \p k0 takes the held rates without a second evaluation.
-    void sampleSlowRates(Vector& k0) {
-        m_needs.slow->sampleSlowRates(m_state);
-        m_needs.slow->applyHeldRates(m_state, k0);
+    /// Multi-rate: true at a slow step's start (counts the step in the State); the start's evaluation
+    /// is then the continuous model's.
+    bool beginStep() {
+        if (!m_needs.slow || !m_needs.slow->advanceSlowPhase(m_state)) return false;
+        m_needs.slow->beginSlowStep(m_state);
+        return true;
     }
+    /// At a slow step's start, after evalStart: sample the slow systems at the start state (realized
+    /// through Acceleration by evalStart) and hold them over the slow step; the start's derivative
+    /// \p k0 takes the held rates without a second evaluation (the forces' samples are its own).
+    void sampleSlowRates(Vector& k0) { m_needs.slow->sampleSlowRates(m_state, k0); }
     /// ydot = f(t, y); the state is left at (t, y), realized through Acceleration.
     void eval(double t, const Vector& y, Vector& ydot) {
         m_state.setTime(t);

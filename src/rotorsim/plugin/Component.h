@@ -218,6 +218,8 @@ public:
     SimTK::SimbodyMatterSubsystem& updMatter();
     SimTK::GeneralForceSubsystem& updForces();
     SimTK::SubsystemIndex getComponentSubsystemIndex() const;
+    /// The subsystem that holds the components' states (rotorsim internal: its header is private).
+    const framework::ComponentSubsystem& getComponentSubsystem() const;
     /// The body a part is on; ModelError naming \p file, \p line, \p element when the part is
     /// unknown or a massless hinge merged into another body's mobilizer.
     SimTK::MobilizedBodyIndex findBody(const std::string& part, const std::string& file, int line,
@@ -306,6 +308,10 @@ public:
     virtual std::vector<int> getFastStateIndices() const { return {}; }
     /// Of a slow-group component running slow: the derivatives of those fast states only.
     virtual void calcFastStateDerivatives(const SimTK::State&, SimTK::Vector& /*zdot*/) const {}
+    /// Of a slow-group force component: true when its force may be sampled at the slow step's start
+    /// and extrapolated over it (airframe aerodynamics, an analytic tail rotor), false when it must
+    /// be computed at every evaluation (a drive's torque through a stiff coupling).
+    virtual bool hasSlowForce() const { return false; }
 
 private:
     std::string m_path;
