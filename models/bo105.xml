@@ -14,10 +14,15 @@
      z down; origin at the 2200 kg CG. Rotation: ccw seen from above, as in Padfield's equations
      (HEROES does not state it). -->
 <rotorsim name="bo105" version="1">
+  <!-- RK4 at 1 ms (its hover cards fail at 1/540 s with either RK4 or kutta3); the engines, flight
+       controls, airframe aerodynamics and tail rotor at every 5th step (200 Hz): trims within
+       0.0001 deg and 0.0005 % power, doublets within 0.4 % of an RK4 0.25 ms reference
+       (docs/performance.md, "Multi-rate") -->
   <simulation integrator="rk4">
     <dt value="0.001" unit="s"/>
     <duration value="20" unit="s"/>
     <output_interval value="0.01" unit="s"/>
+    <slow_systems divisor="5" systems="engines flight_controls airframe tail_rotor"/>
   </simulation>
 
   <part name="fuselage" kind="body" parent="ground">
