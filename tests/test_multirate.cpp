@@ -126,7 +126,8 @@ TEST(MultiRate, SlowForcesConvergeAtSecondOrder) {
 }
 
 // What trim and linearisation read is the continuous model's derivative, not the held rate; and a
-// snapshot taken inside a slow step carries the held rates, the sample history and the phase.
+// snapshot taken inside a slow step carries the held rates, the sample history and the phase, also
+// as serialized bytes.
 TEST(MultiRate, QueriesSeeTheModelAndSnapshotsCarryTheSlowStep) {
     rotorsim::Simulation mr(uh60a(9)), cont(uh60a(1));
     for (int k = 0; k < 13; ++k) mr.step(); // inside the second slow step
@@ -144,6 +145,11 @@ TEST(MultiRate, QueriesSeeTheModelAndSnapshotsCarryTheSlowStep) {
     rotorsim::Simulation again(uh60a(9));
     for (int k = 0; k < 33; ++k) again.step();
     EXPECT_EQ(again.getStateVector(), y1);
+    // the same through the serialized bytes (the FMU's states), into another simulation
+    rotorsim::Simulation other(uh60a(9));
+    other.restore(other.deserializeSnapshot(mr.serializeSnapshot(snap)));
+    for (int k = 0; k < 20; ++k) other.step();
+    EXPECT_EQ(other.getStateVector(), y1);
 }
 
 TEST(MultiRate, BadSlowStepsAreModelErrors) {

@@ -258,6 +258,82 @@ bool ComponentSubsystem::applyHeldForce(const State& s, const plugin::ForceCompo
     return true;
 }
 
+namespace {
+void putVector(std::vector<double>& out, const Vector& v) {
+    out.push_back(v.size());
+    for (int i = 0; i < v.size(); ++i) out.push_back(v[i]);
+}
+void putSample(std::vector<double>& out, const ForceSample& f) {
+    out.push_back(f.body.size());
+    for (int b = 0; b < f.body.size(); ++b)
+        for (int k = 0; k < 2; ++k)
+            for (int j = 0; j < 3; ++j) out.push_back(f.body[b][k][j]);
+    putVector(out, f.mobility);
+}
+/// Reads back what putVector/putSample wrote; UsageError on bytes that do not fit.
+class Unpacker {
+public:
+    explicit Unpacker(const std::vector<double>& in) : m_in(in) {}
+    double next() {
+        if (m_at >= m_in.size()) throw UsageError("deserializeSnapshot: the multi-rate samples end early");
+        return m_in[m_at++];
+    }
+    int count(int limit) {
+        const double n = next();
+        if (!(n >= 0 && n <= limit && n == std::floor(n))) throw UsageError("deserializeSnapshot: the multi-rate samples are of another model");
+        return static_cast<int>(n);
+    }
+    void vector(Vector& v, int limit) {
+        v.resize(count(limit));
+        for (int i = 0; i < v.size(); ++i) v[i] = next();
+    }
+    void sample(ForceSample& f, int limit) {
+        f.body.resize(count(limit));
+        for (int b = 0; b < f.body.size(); ++b)
+            for (int k = 0; k < 2; ++k)
+                for (int j = 0; j < 3; ++j) f.body[b][k][j] = next();
+        vector(f.mobility, limit);
+    }
+    bool atEnd() const { return m_at == m_in.size(); }
+
+private:
+    const std::vector<double>& m_in;
+    size_t m_at = 0;
+};
+constexpr int kMaxSampleSize = 1 << 24; ///< a bound on any vector read back (bodies, mobilities, slow states)
+} // namespace
+
+bool ComponentSubsystem::packSlowRates(const AbstractValue& v, std::vector<double>& out) const {
+    const auto* p = dynamic_cast<const Value<SlowRates>*>(&v);
+    if (!p) return false;
+    const SlowRates& r = p->get();
+    out = {double(r.active), double(r.hasPrevious), double(r.hasSlope), r.t, r.tPrevious};
+    putVector(out, r.held);
+    putVector(out, r.previous);
+    putSample(out, r.force);
+    putSample(out, r.forcePrevious);
+    return true;
+}
+
+bool ComponentSubsystem::unpackSlowRates(const std::vector<double>& in, AbstractValue& v) const {
+    auto* p = dynamic_cast<Value<SlowRates>*>(&v);
+    if (!p) return false;
+    SlowRates r;
+    Unpacker u(in);
+    r.active = u.next() != 0;
+    r.hasPrevious = u.next() != 0;
+    r.hasSlope = u.next() != 0;
+    r.t = u.next();
+    r.tPrevious = u.next();
+    u.vector(r.held, kMaxSampleSize);
+    u.vector(r.previous, kMaxSampleSize);
+    u.sample(r.force, kMaxSampleSize);
+    u.sample(r.forcePrevious, kMaxSampleSize);
+    if (!u.atEnd()) throw UsageError("deserializeSnapshot: the multi-rate samples are of another model");
+    p->upd() = std::move(r);
+    return true;
+}
+
 void ComponentSubsystem::useContinuousRates(State& s) const {
     if (!hasSlowStates()) return;
     const auto& v = static_cast<const Value<SlowRates>&>(s.getDiscreteVariable(m_data->index, m_data->heldVar)).get();

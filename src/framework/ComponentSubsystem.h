@@ -64,6 +64,11 @@ public:
     bool usesHeldRates(const SimTK::State& s) const;
     /// The next step starts a slow step, with an Euler sample (after a change of a slow system's input).
     void restartSlowStep(SimTK::State& s) const;
+    /// The multi-rate samples (one of this subsystem's discrete variables) as numbers, for a
+    /// serialized snapshot; false when \p v is not that variable. unpack: UsageError on numbers that
+    /// do not fit.
+    bool packSlowRates(const SimTK::AbstractValue& v, std::vector<double>& out) const;
+    bool unpackSlowRates(const std::vector<double>& in, SimTK::AbstractValue& v) const;
 
     struct Data;
 

@@ -75,10 +75,15 @@ private:
 };
 
 // The value types components keep in discrete variables; another type cannot be serialized.
-enum class Kind : std::uint8_t { Doubles = 1, Int = 2, Double = 3, Turbulence = 4 };
+enum class Kind : std::uint8_t { Doubles = 1, Int = 2, Double = 3, Turbulence = 4, SlowRates = 5 };
 
-void writeDiscrete(Writer& w, const AbstractValue& v) {
-    if (const auto* d = dynamic_cast<const Value<std::vector<double>>*>(&v)) {
+void writeDiscrete(Writer& w, const AbstractValue& v, const framework::ComponentSubsystem& sub) {
+    std::vector<double> slow;
+    if (sub.packSlowRates(v, slow)) {
+        w.pod(Kind::SlowRates);
+        w.pod(static_cast<std::uint64_t>(slow.size()));
+        for (double x : slow) w.pod(x);
+    } else if (const auto* d = dynamic_cast<const Value<std::vector<double>>*>(&v)) {
         w.pod(Kind::Doubles);
         w.pod(static_cast<std::uint64_t>(d->get().size()));
         for (double x : d->get()) w.pod(x);
@@ -99,8 +104,15 @@ void writeDiscrete(Writer& w, const AbstractValue& v) {
     }
 }
 
-void readDiscrete(Reader& r, AbstractValue& v) {
+void readDiscrete(Reader& r, AbstractValue& v, const framework::ComponentSubsystem& sub) {
     const auto kind = r.pod<Kind>();
+    if (kind == Kind::SlowRates) {
+        const auto n = r.pod<std::uint64_t>();
+        std::vector<double> slow;
+        for (std::uint64_t k = 0; k < n; ++k) slow.push_back(r.pod<double>());
+        if (!sub.unpackSlowRates(slow, v)) throw UsageError("deserializeSnapshot: a discrete variable of another model");
+        return;
+    }
     auto* d = dynamic_cast<Value<std::vector<double>>*>(&v);
     auto* i = dynamic_cast<Value<int>*>(&v);
     auto* x = dynamic_cast<Value<double>*>(&v);
@@ -147,7 +159,7 @@ std::vector<char> Simulation::serializeSnapshot(const Snapshot& snap) const {
     w.vector(s.getZ());
     const int nd = a.compSub->getNumDiscreteVariables();
     w.pod(static_cast<std::int32_t>(nd));
-    for (DiscreteVariableIndex k(0); k < nd; ++k) writeDiscrete(w, s.getDiscreteVariable(a.compSub->getIndex(), k));
+    for (DiscreteVariableIndex k(0); k < nd; ++k) writeDiscrete(w, s.getDiscreteVariable(a.compSub->getIndex(), k), *a.compSub);
     const bool held = a.rootHold && a.rootHold->isHeld(s);
     w.pod(static_cast<std::uint8_t>(held));
     if (held) {
@@ -186,7 +198,7 @@ Snapshot Simulation::deserializeSnapshot(const std::vector<char>& bytes) const {
     r.vector(s.updZ(), "component states");
     const int nd = r.pod<std::int32_t>();
     if (nd != a.compSub->getNumDiscreteVariables()) throw UsageError("deserializeSnapshot: discrete variables of another model");
-    for (DiscreteVariableIndex k(0); k < nd; ++k) readDiscrete(r, s.updDiscreteVariable(a.compSub->getIndex(), k));
+    for (DiscreteVariableIndex k(0); k < nd; ++k) readDiscrete(r, s.updDiscreteVariable(a.compSub->getIndex(), k), *a.compSub);
     if (r.pod<std::uint8_t>()) {
         RootHoldParams p;
         p.w_G = r.vec(), p.v_C_B = r.vec(), p.p_OC_B = r.vec();
