@@ -484,7 +484,9 @@ TEST(SharedMemoryAdapter, TheInstructorToolWritesAMalfunctionAndAControlAndReads
     // t_F, or F+2, starting at t_F + 1/60 when the write came after F+1 had started - and applied
     // by its first step. The tool saw frames F_a (t_a) just before and F_b (t_b) just after its
     // write: t_a <= t_F <= t_b. The CSV (every step) shows when: after t_a, and no later than
-    // t_b + 1/60 s + one 1 ms step.
+    // t_b + 1/60 s + one 1 ms step + half a step: a frame starts at the model's time, which is
+    // within half a step of the host's clock (docs/embedding.md; 1/60 s is not a whole number of
+    // 1 ms steps: the frame from 0.05 s ends at model time 0.067 s, not 0.0667 s).
     const Csv t = readCsv(csv);
     const size_t cT = t.col("simulation/time_s"), cA = t.col("malfunction/blade_tip_loss_applied"), cC = t.col("rotor/main/theta0_rad");
     double tApplied = -1, tCollective = -1;
@@ -495,9 +497,9 @@ TEST(SharedMemoryAdapter, TheInstructorToolWritesAMalfunctionAndAControlAndReads
     const double frame = 1.0 / 60, step = 0.001, slack = 1e-9;
     std::printf("written after t_F = %.4f s; malfunction applied at %.4f s, collective at %.4f s\n", tWrite, tApplied, tCollective);
     EXPECT_GT(tApplied, tWrite - slack);
-    EXPECT_LE(tApplied, tSeenAfter + frame + step + slack) << "t_a " << tWrite << ", t_b " << tSeenAfter;
+    EXPECT_LE(tApplied, tSeenAfter + frame + 1.5 * step + slack) << "t_a " << tWrite << ", t_b " << tSeenAfter;
     EXPECT_GT(tCollective, tWrite - slack);
-    EXPECT_LE(tCollective, tSeenAfter + frame + step + slack);
+    EXPECT_LE(tCollective, tSeenAfter + frame + 1.5 * step + slack);
 }
 
 TEST(SharedMemoryAdapter, TheToolChecksTypesAndDirections) {

@@ -35,10 +35,11 @@ constexpr Tableau kKutta3{3, {0, 0.5, 1}, {{}, {0.5}, {-1, 2}}, {1, 4, 1}, 6};
 /// [-6.0, 0] against RK4's [-2.785, 0] (on the imaginary axis 2.08 against 2.83). Derived here from the
 /// order conditions of order 3 [Hairer et al., II.2, Table 2.2: sum b = 1, sum b c = 1/2,
 /// sum b c^2 = 1/3, sum b a c = 1/6] with c4 = 1, and the z^4 coefficient b^T A^2 c = b4 a43 = 1/54
-/// chosen to maximise that interval among R(z) = 1 + z + z^2/2 + z^3/6 + beta z^4 (the interval
-/// ends where the polynomial's interior maximum of |R| reaches 1; measured over beta by a scan, 6.03
-/// at beta = 0.01846, 6.00 at 1/54, whose tableau is rational): b = (3, 12, 2, 1)/18,
-/// a41 = -2/3, a42 = 4/3, a43 = 1/3.
+/// chosen near the largest interval among R(z) = 1 + z + z^2/2 + z^3/6 + beta z^4 (6.03 at
+/// beta = 0.018456, found by a scan; for a smaller beta the interior minimum of R(-x) near x = 4.4
+/// drops below -1 and the interval collapses to 4.4): with beta = 1/54, R(-x) - 1 =
+/// (x/54)((x - 3)^3 - 27), so the interval is exactly [-6, 0], and the tableau is rational:
+/// b = (3, 12, 2, 1)/18, a41 = -2/3, a42 = 4/3, a43 = 1/3. It is not of order 4 (b^T A^2 c = 1/54).
 constexpr Tableau kRk3x{4, {0, 0.5, 1, 1}, {{}, {0.5}, {-1, 2}, {-2.0 / 3, 4.0 / 3, 1.0 / 3}}, {3, 12, 2, 1}, 18};
 /// Heun's second-order method, the explicit trapezoidal rule [Hairer et al., II.1, eq. 1.7].
 constexpr Tableau kHeun2{2, {0, 1}, {{}, {1}}, {1, 1}, 2};
