@@ -341,6 +341,13 @@ void ComponentSubsystem::useContinuousRates(State& s) const {
     static_cast<Value<SlowRates>&>(s.updDiscreteVariable(m_data->index, m_data->heldVar)).upd().active = false;
 }
 
+void ComponentSubsystem::resumeHeldRates(State& s) const {
+    if (!hasSlowStates()) return;
+    const auto& v = static_cast<const Value<SlowRates>&>(s.getDiscreteVariable(m_data->index, m_data->heldVar)).get();
+    if (v.active || !v.hasPrevious) return;
+    static_cast<Value<SlowRates>&>(s.updDiscreteVariable(m_data->index, m_data->heldVar)).upd().active = true;
+}
+
 bool ComponentSubsystem::usesHeldRates(const State& s) const {
     if (!hasSlowStates()) return false;
     return static_cast<const Value<SlowRates>&>(s.getDiscreteVariable(m_data->index, m_data->heldVar)).get().active;

@@ -62,6 +62,8 @@ public:
     /// zdot of \p s as the continuous model's (every system's own derivative), for trim and queries.
     void useContinuousRates(SimTK::State& s) const;
     bool usesHeldRates(const SimTK::State& s) const;
+    /// Inside a slow step: the held values again after useContinuousRates (a query between steps).
+    void resumeHeldRates(SimTK::State& s) const;
     /// The next step starts a slow step, with an Euler sample (after a change of a slow system's input).
     void restartSlowStep(SimTK::State& s) const;
     /// The multi-rate samples (one of this subsystem's discrete variables) as numbers, for a

@@ -63,9 +63,11 @@ protected:
     /// Multi-rate: true at a slow step's start (counts the step in the State); the start's evaluation
     /// is then the continuous model's.
     bool beginStep() {
-        if (!m_needs.slow || !m_needs.slow->advanceSlowPhase(m_state)) return false;
-        m_needs.slow->beginSlowStep(m_state);
-        return true;
+        if (!m_needs.slow) return false;
+        const bool start = m_needs.slow->advanceSlowPhase(m_state);
+        if (start) m_needs.slow->beginSlowStep(m_state);
+        else m_needs.slow->resumeHeldRates(m_state); // a derivative query since the last step showed the continuous model
+        return start;
     }
     /// At a slow step's start, after evalStart: sample the slow systems at the start state (realized
     /// through Acceleration by evalStart) and hold them over the slow step; the start's derivative

@@ -50,14 +50,12 @@ struct Simulation::Impl : public plugin::StepContext {
     }
     /// The current state realized through Acceleration with every system's own derivative (the
     /// continuous model: what trim and linearisation need), not the slow systems' held rates.
+    /// The held values stay in the State; the next step takes them up again (Stepper: OwnStepper::beginStep),
+    /// so a query between steps does not change the run.
     const State& continuousRealized() const {
-        if (!asmb.compSub->usesHeldRates(state())) return realized(Stage::Acceleration);
-        continuous = state();
-        asmb.compSub->useContinuousRates(continuous);
-        asmb.system.realize(continuous, Stage::Acceleration);
-        return continuous;
+        if (asmb.compSub->usesHeldRates(state())) asmb.compSub->useContinuousRates(stepper->updState());
+        return realized(Stage::Acceleration);
     }
-    mutable State continuous; ///< continuousRealized's copy (written by queries, never inside a step)
 
     // --- StepContext (components' discrete work between steps) ---
     const State& getState() const override { return realized(); }
