@@ -46,6 +46,15 @@ struct SlowRates {
 };
 
 namespace {
+const SlowRates& slowRates(const State& s, const ComponentSubsystem::Data& d) {
+    return static_cast<const Value<SlowRates>&>(s.getDiscreteVariable(d.index, d.heldVar)).get();
+}
+SlowRates& updSlowRates(State& s, const ComponentSubsystem::Data& d) {
+    return static_cast<Value<SlowRates>&>(s.updDiscreteVariable(d.index, d.heldVar)).upd();
+}
+} // namespace
+
+namespace {
 
 class ComponentGuts : public Subsystem::Guts {
 public:
@@ -68,7 +77,7 @@ public:
         if (m_d->zNames.empty()) return 0;
         Vector& zdot = updZDot(s);
         zdot = 0;
-        const SlowRates* slow = m_d->slowOwners.empty() ? nullptr : &getSlowRates(s);
+        const SlowRates* slow = m_d->slowOwners.empty() ? nullptr : &slowRates(s, *m_d);
         if (!slow || !slow->active) {
             for (const auto* c : m_d->stateOwners) c->calcStateDerivatives(s, zdot);
             return 0;
@@ -79,9 +88,6 @@ public:
         }
         for (size_t i = 0; i < m_d->slowZ.size(); ++i) zdot[m_d->slowZ[i]] = slow->held[static_cast<int>(i)];
         return 0;
-    }
-    const SlowRates& getSlowRates(const State& s) const {
-        return static_cast<const Value<SlowRates>&>(s.getDiscreteVariable(m_d->index, m_d->heldVar)).get();
     }
     bool isSlow(const plugin::Component* c) const {
         return std::find(m_d->slowOwners.begin(), m_d->slowOwners.end(), c) != m_d->slowOwners.end();
@@ -141,7 +147,7 @@ void ComponentSubsystem::setParameterOwner(int first, const plugin::Component* o
 // to the slow step's end (up to a slow step late) and extrapolate across the jump (50 % over).
 void ComponentSubsystem::restartSlowStep(State& s) const {
     static_cast<Value<int>&>(s.updDiscreteVariable(m_data->index, m_data->phaseVar)).upd() = 0;
-    static_cast<Value<SlowRates>&>(s.updDiscreteVariable(m_data->index, m_data->heldVar)).upd().hasPrevious = false;
+    updSlowRates(s, *m_data).hasPrevious = false;
 }
 
 void ComponentSubsystem::copyDiscreteVariables(const State& from, State& to) const {
@@ -153,9 +159,9 @@ void ComponentSubsystem::selectSlowGroups(const std::vector<std::string>& groups
     auto& d = *m_data;
     d.divisor = std::max(1, divisor);
     d.slowOwners.clear();
+    d.slowForces.clear();
     d.slowZ.clear();
     if (d.divisor == 1) return;
-    d.slowForces.clear();
     for (const auto& g : groups) {
         bool found = false;
         for (const auto* c : d.stateOwners) {
@@ -215,7 +221,7 @@ void ComponentSubsystem::sampleSlowRates(State& s, Vector& ydot) const {
         force.mobility.setToZero();
         for (const auto* c : d.slowForces) c->calcForce(s, force.body, force.mobility);
     }
-    auto& r = static_cast<Value<SlowRates>&>(s.updDiscreteVariable(d.index, d.heldVar)).upd();
+    SlowRates& r = updSlowRates(s, d);
     const int z0 = s.getZStart() + s.getZStart(d.index); // the subsystem's first z in y
     const int n = static_cast<int>(d.slowZ.size());
     r.held.resize(n);
@@ -240,7 +246,7 @@ bool ComponentSubsystem::applyHeldForce(const State& s, const plugin::ForceCompo
                                         Vector& mobilityForces) const {
     const auto& d = *m_data;
     if (d.slowForces.empty()) return false;
-    const auto& r = static_cast<const Value<SlowRates>&>(s.getDiscreteVariable(d.index, d.heldVar)).get();
+    const SlowRates& r = slowRates(s, d);
     if (!r.active) return false;
     const auto it = std::find(d.slowForces.begin(), d.slowForces.end(), c);
     if (it == d.slowForces.end()) return false;
@@ -334,24 +340,18 @@ bool ComponentSubsystem::unpackSlowRates(const std::vector<double>& in, Abstract
     return true;
 }
 
+// (written only when it changes: a write invalidates the Dynamics stage)
 void ComponentSubsystem::useContinuousRates(State& s) const {
-    if (!hasSlowStates()) return;
-    const auto& v = static_cast<const Value<SlowRates>&>(s.getDiscreteVariable(m_data->index, m_data->heldVar)).get();
-    if (!v.active) return;
-    static_cast<Value<SlowRates>&>(s.updDiscreteVariable(m_data->index, m_data->heldVar)).upd().active = false;
+    if (usesHeldRates(s)) updSlowRates(s, *m_data).active = false;
 }
 
 void ComponentSubsystem::resumeHeldRates(State& s) const {
     if (!hasSlowStates()) return;
-    const auto& v = static_cast<const Value<SlowRates>&>(s.getDiscreteVariable(m_data->index, m_data->heldVar)).get();
-    if (v.active || !v.hasPrevious) return;
-    static_cast<Value<SlowRates>&>(s.updDiscreteVariable(m_data->index, m_data->heldVar)).upd().active = true;
+    const SlowRates& r = slowRates(s, *m_data);
+    if (!r.active && r.hasPrevious) updSlowRates(s, *m_data).active = true;
 }
 
-bool ComponentSubsystem::usesHeldRates(const State& s) const {
-    if (!hasSlowStates()) return false;
-    return static_cast<const Value<SlowRates>&>(s.getDiscreteVariable(m_data->index, m_data->heldVar)).get().active;
-}
+bool ComponentSubsystem::usesHeldRates(const State& s) const { return hasSlowStates() && slowRates(s, *m_data).active; }
 
 const std::vector<std::string>& ComponentSubsystem::getStateNames() const { return m_data->zNames; }
 int ComponentSubsystem::getNumParams() const { return static_cast<int>(m_data->initialParams.size()); }

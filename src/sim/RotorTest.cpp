@@ -221,24 +221,11 @@ bool startAtEquilibrium(Simulation& sim) {
     return false;
 }
 
-RotorTestResult runRotorTest(const ModelDesc& model, const RotorTestOptions& o) {
-    const double numbers[] = {o.collective, o.cyclicSine, o.cyclicCosine, o.rotorSpeed, o.windSpeed, o.shaftAngle, o.height, o.dt, o.tolerance};
-    for (double v : numbers)
-        if (!std::isfinite(v)) throw UsageError("rotor test stand: every option must be finite");
-    if (o.maxRevolutions < 1 || o.maxRevolutions > 100000) throw UsageError("rotor test stand: maxRevolutions must be in 1 .. 100000");
-    // the whole aircraft is assembled once, so the stand accepts exactly the models a run accepts
-    // (a reference of a component the stand leaves out, e.g. an airframe's rotor_wash, is resolved too)
-    { const Simulation whole(model, SimulationOptions{}); }
-    const RotorDesc* rotor = nullptr;
-    for (const auto& r : model.rotors)
-        if ((o.rotor.empty() && r.aero.enabled) || r.name == o.rotor) { rotor = &r; break; }
-    if (!rotor && !o.rotor.empty())
-        for (const auto& b : model.baileyRotors)
-            if (b.name == o.rotor) return runBaileyStand(model, b, o);
-    if (!rotor) throw UsageError(o.rotor.empty() ? "the model has no rotor with <aerodynamics>" : "unknown rotor '" + o.rotor + "'");
-    if (!rotor->aero.enabled) throw UsageError("rotor '" + rotor->name + "' has no <aerodynamics>");
+namespace {
 
-    // the stand: the hub and everything outboard of it, on a fixed mount
+/// The stand: the hub of \p rotor and everything outboard of it on a fixed mount, the rotor at the
+/// options' speed, controls and inflow (its last rotor).
+ModelDesc buildStand(const ModelDesc& model, const RotorDesc* rotor, const RotorTestOptions& o) {
     ModelDesc stand;
     stand.name = model.name + "_stand";
     stand.sourceFile = model.sourceFile;
@@ -296,15 +283,12 @@ RotorTestResult runRotorTest(const ModelDesc& model, const RotorTestOptions& o) 
     stand.plugins = model.plugins;
     for (auto& p : stand.parts)
         if (p.name == rotor->hubPart) p.joint.initialRate = r.speed;
-    checkModel(stand);
+    return stand;
+}
 
-    const int stepsPerRev = standStepsPerRevolution(model, r, o);
-    SimulationOptions so;
-    so.dt = 2 * kPi / r.speed / stepsPerRev;
-    Simulation sim(stand, so);
-    // from the equilibrium the revolutions are periodic at once in hover; the first comparison is then
-    // revolutions 2 and 3 (a harmonic transient in edgewise flow shows as a change between them)
-    const int firstTest = o.equilibriumStart && startAtEquilibrium(sim) ? 3 : 4;
+/// Revolutions until CT and the flapping change by at most the tolerance between two (from
+/// revolution \p firstTest on), or maxRevolutions.
+RotorTestResult flyUntilPeriodic(Simulation& sim, const RotorDesc& r, int stepsPerRev, int firstTest, const RotorTestOptions& o) {
     RotorTestResult res, prev;
     bool havePrev = false;
     for (int rev = 1; rev <= o.maxRevolutions; ++rev) {
@@ -323,6 +307,39 @@ RotorTestResult runRotorTest(const ModelDesc& model, const RotorTestOptions& o) 
         havePrev = true;
     }
     return res;
+}
+
+} // namespace
+
+RotorTestResult runRotorTest(const ModelDesc& model, const RotorTestOptions& o) {
+    const double numbers[] = {o.collective, o.cyclicSine, o.cyclicCosine, o.rotorSpeed, o.windSpeed, o.shaftAngle, o.height, o.dt, o.tolerance};
+    for (double v : numbers)
+        if (!std::isfinite(v)) throw UsageError("rotor test stand: every option must be finite");
+    if (o.maxRevolutions < 1 || o.maxRevolutions > 100000) throw UsageError("rotor test stand: maxRevolutions must be in 1 .. 100000");
+    // the whole aircraft is assembled once, so the stand accepts exactly the models a run accepts
+    // (a reference of a component the stand leaves out, e.g. an airframe's rotor_wash, is resolved too)
+    { const Simulation whole(model, SimulationOptions{}); }
+    const RotorDesc* rotor = nullptr;
+    for (const auto& r : model.rotors)
+        if ((o.rotor.empty() && r.aero.enabled) || r.name == o.rotor) { rotor = &r; break; }
+    if (!rotor && !o.rotor.empty())
+        for (const auto& b : model.baileyRotors)
+            if (b.name == o.rotor) return runBaileyStand(model, b, o);
+    if (!rotor) throw UsageError(o.rotor.empty() ? "the model has no rotor with <aerodynamics>" : "unknown rotor '" + o.rotor + "'");
+    if (!rotor->aero.enabled) throw UsageError("rotor '" + rotor->name + "' has no <aerodynamics>");
+
+    ModelDesc stand = buildStand(model, rotor, o);
+    checkModel(stand);
+    const RotorDesc& r = stand.rotors.back();
+
+    const int stepsPerRev = standStepsPerRevolution(model, r, o);
+    SimulationOptions so;
+    so.dt = 2 * kPi / r.speed / stepsPerRev;
+    Simulation sim(stand, so);
+    // from the equilibrium the revolutions are periodic at once in hover; the first comparison is then
+    // revolutions 2 and 3 (a harmonic transient in edgewise flow shows as a change between them)
+    const int firstTest = o.equilibriumStart && startAtEquilibrium(sim) ? 3 : 4;
+    return flyUntilPeriodic(sim, r, stepsPerRev, firstTest, o);
 }
 
 } // namespace rotorsim
